@@ -1,0 +1,18 @@
+// The 4-DOF torsional model (MODEL.md §5): motor, pinion, gear, load.
+#pragma once
+
+#include <vector>
+
+#include "models/geometry.hpp"
+
+namespace gearopt {
+
+// Natural frequencies (Hz) of the undamped 4-DOF system with the mean mesh stiffness, ascending;
+// the rigid-body mode (0 Hz) is left out.
+std::vector<double> naturalFrequencies(const GearSystem& system, const MeshGeometry& geometry,
+                                       double meanMeshStiffness);
+
+// Mesh frequency f_m = N1 n1 / 60 (Hz) at pinion speed n1 (rpm).
+double meshFrequency(const GearSystem& system, double rpm);
+
+}  // namespace gearopt

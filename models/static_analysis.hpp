@@ -1,0 +1,104 @@
+// Static load sharing and static transmission error over the mesh cycle (MODEL.md §4), with
+// contact extension, and the static fillet stress (MODEL.md §6).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "models/compliance.hpp"
+#include "models/geometry.hpp"
+#include "models/modification.hpp"
+
+namespace gearopt {
+
+enum class PairZone : unsigned char {
+  Unavailable,  // the pair cannot touch at this position
+  Approach,     // before the start of active profile: the gear's tip corner on the pinion flank
+  Theoretical,  // on the line of action between s_A and s_E
+  Recess,       // after the end of contact: the pinion's tip corner on the gear flank
+};
+
+// Everything about the mesh that does not depend on the modification or the torque: computed once
+// per study and reused by every evaluation. Per-pair arrays are flattened [pair * positions + k],
+// pair 0 being the pair that leaves contact first (CONTRACT.md).
+struct MeshTables {
+  MeshGeometry geometry;
+  int positions = 0;         // M, samples per base pitch
+  int pairs = 0;             // P
+  double baseRadiusPinion = 0.0;
+  std::vector<double> referenceRoll;  // pinion roll angle of each position (rad), size M
+
+  std::vector<PairZone> zone;
+  std::vector<double> s;            // line-of-action coordinate of the (theoretical) contact
+  std::vector<double> pinionRoll;   // roll angle of the contact point on the pinion flank
+  std::vector<double> gearRoll;     // ... on the gear flank
+  std::vector<double> gap;          // rigid-body gap along the load line (0 on the line of action)
+  std::vector<double> lambda;       // moment arm about the pinion axis / R_b1
+  std::vector<double> pinionCompliance;  // structural, m/N
+  std::vector<double> gearCompliance;
+  std::vector<WeberTermPair> weber;      // local contact terms of both teeth
+  std::vector<double> pinionStressPerLoad;  // fillet stress per newton of pair load, Pa/N
+  std::vector<double> gearStressPerLoad;
+  // Weber's term grows without bound as W → 0: it is evaluated at no less than this fraction of
+  // the transmitted load (MODEL.md §3).
+  double contactFloorFraction = 0.01;
+  bool contactExtension = true;
+  double modulusPinion = 0.0;  // effective moduli (plane stress or strain)
+  double modulusGear = 0.0;
+  double combinedModulus = 0.0;  // Hertz E*
+
+  std::size_t at(int pair, int k) const { return static_cast<std::size_t>(pair) * positions + k; }
+};
+
+MeshTables buildMeshTables(const GearSystem& system, const MeshGeometry& geometry);
+
+// Resolves the model's modification specs (percent starts, conventional relief, digitised
+// tables) into deviation curves. Conventional relief needs the tooth deflection at the first
+// transition point under the full transmitted load of `torque`.
+Modification resolveModification(const GearSystem& system, const MeshTables& tables, double torque);
+
+// The deflection of one gear's tooth under load W at that gear's roll angle on the line of
+// action (structural plus its own Weber term), m. gearIndex 0 = pinion.
+double toothDeflectionAtRoll(const MeshTables& tables, int gearIndex, double roll, double load);
+
+struct StaticResult {
+  double torque = 0.0;
+  double transmittedLoad = 0.0;  // W = T1 / R_b1
+  int positions = 0;
+  int pairs = 0;
+  std::vector<double> rollAngle;  // pinion roll at each position, rad
+  std::vector<double> ste;        // m
+  // Extremes of the STE between the samples too (golden-section refinement at each sampled
+  // extreme); stePtp = steMax − steMin.
+  double steMax = 0.0;
+  double steMin = 0.0;
+  double stePtp = 0.0;
+  std::vector<double> meshStiffness;  // N/m, Σ λ²/q over loaded pairs
+  double meanMeshStiffness = 0.0;
+  // [pair * positions + k]
+  std::vector<double> pairLoad;       // N
+  std::vector<double> pairArm;        // m, about the pinion axis
+  std::vector<double> pairStiffness;  // N/m at the solved load (λ²/q), also for unloaded pairs
+  std::vector<double> separation;     // gap + modification, m
+  std::vector<double> pinionDeflection;  // m
+  std::vector<double> gearDeflection;
+  std::vector<double> pinionStress;      // Pa, fillet stress of the pinion tooth of the pair
+  std::vector<double> gearStress;
+  std::array<double, 2> maxFilletStress{};  // Pa
+  double meanLoadedPairs = 0.0;             // loaded contact ratio: mean number of loaded pairs
+  double loadedZoneStart = 0.0;             // s of the first loaded contact over the cycle, m
+  double loadedZoneEnd = 0.0;               // s of the last
+  bool converged = true;
+  int maxIterations = 0;
+};
+
+StaticResult solveStatic(const MeshTables& tables, const Modification& mod, double torque);
+
+// The optimiser's call: peak-to-peak STE only, no allocation when `scratch` is reused.
+struct StaticScratch {
+  std::vector<double> separation;
+};
+double staticTransmissionErrorPtp(const MeshTables& tables, const Modification& mod, double torque,
+                                  StaticScratch& scratch, bool* converged = nullptr);
+
+}  // namespace gearopt

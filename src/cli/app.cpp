@@ -1,0 +1,86 @@
+#include "src/cli/app.hpp"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "src/cli/commands.hpp"
+
+namespace gearopt::cli {
+
+namespace {
+
+// The options every subcommand takes; `analysis` commands write results, convert writes a model.
+void addCommonOptions(CLI::App* command, CommonOptions& options, bool analysis) {
+  command->add_option("MODEL", options.model,
+                      "Gear-system model: a DANST-PC 50-line input file (any extension) or a YAML model "
+                      "(.yaml/.yml)")
+      ->required()
+      ->type_name("FILE");
+  command->add_option("--json", options.json,
+                      analysis ? "Write the results as JSON (SI units) to PATH; '-' = standard output, the "
+                                 "summary then goes to standard error"
+                               : "Write the validated model as JSON (SI units) to PATH; '-' = standard output, "
+                                 "the YAML then goes to standard error")
+      ->type_name("PATH");
+  command->add_option("--out", options.out,
+                      analysis ? "Folder for the CSV files (default results/<model-stem>/" + command->get_name() + "/)"
+                               : "Also write <model-stem>.yaml into this folder")
+      ->type_name("DIR");
+  command->add_flag("--quiet", options.quiet, analysis ? "Do not print the summary" : "Do not print the YAML");
+  command->add_option("--set", options.sets,
+                      "Override a model value, in the model's units, e.g. --set pinion.teeth=30 or "
+                      "--set modification.pinion.start_roll_deg=25 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command->add_option("--mod", options.mod,
+                      "Digitised profile file (DANST-PC .MOD format) for the gears whose modification is "
+                      "digitised; default for a legacy model with Imod = 4: MODEL-STEM.MOD beside it")
+      ->type_name("FILE");
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"GearOpt: static and dynamic analysis of spur gear pairs, a re-implementation of NASA's DANST.\n"
+               "Option values are in the model's unit system: torque in lb·in for english models, N·m for si; "
+               "speeds in rpm.",
+               "gearopt"};
+  app.set_version_flag("--version", std::string("gearopt ") + GEAROPT_VERSION);
+  app.require_subcommand(1);
+
+  StaticOptions staticOptions;
+  CLI::App* staticCommand = app.add_subcommand(
+      "static", "Geometry, contact ratio, mesh stiffness, load sharing, static transmission error over the mesh "
+                "cycle, fillet stress and natural frequencies");
+  addCommonOptions(staticCommand, staticOptions.common, true);
+  staticCommand->add_option("--torque", staticOptions.torque,
+                            "Pinion torque (lb·in for english models, N·m for si); default operating.torque");
+
+  HarrisOptions harrisOptions;
+  CLI::App* harrisCommand = app.add_subcommand(
+      "harris", "Static transmission error curves and their peak-to-peak value for a family of torques (Harris map)");
+  addCommonOptions(harrisCommand, harrisOptions.common, true);
+  harrisCommand->add_option("--torques", harrisOptions.torques,
+                            "Pinion torques, comma-separated (lb·in for english models, N·m for si)")
+      ->delimiter(',')
+      ->required()
+      ->type_name("T1,T2,...");
+
+  CommonOptions convertOptions;
+  CLI::App* convertCommand =
+      app.add_subcommand("convert", "Print the YAML equivalent of a model (e.g. a DANST-PC file), in its own units");
+  addCommonOptions(convertCommand, convertOptions, false);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // --help and --version arrive here too, with exit code 0.
+    return app.exit(error, out, err) == 0 ? kOk : kBadInput;
+  }
+  if (staticCommand->parsed()) return runStatic(staticOptions, out, err);
+  if (harrisCommand->parsed()) return runHarris(harrisOptions, out, err);
+  return runConvert(convertOptions, out, err);
+}
+
+}  // namespace gearopt::cli

@@ -1,0 +1,12 @@
+// The `gearopt` command line (CLI11): subcommands, options, help, version, exit codes.
+#pragma once
+
+#include <iosfwd>
+
+namespace gearopt::cli {
+
+// Parses the arguments and runs the chosen subcommand; returns the exit code (CONTRACT.md:
+// 0 ok, 2 bad input or usage, 3 numerical failure).
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+}  // namespace gearopt::cli

@@ -1,0 +1,38 @@
+// The subcommands behind the command line: each loads the model, computes everything, then
+// writes all its files at once and prints its summary. They return the process exit code.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gearopt::cli {
+
+// CONTRACT.md exit codes (1 is an internal error, a bug: not in the contract's list).
+enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kNumericalFailure = 3 };
+
+struct CommonOptions {
+  std::string model;              // MODEL
+  std::string json;               // --json PATH ("-" = standard output); empty = none
+  std::string out;                // --out DIR; empty = the default folder
+  bool quiet = false;             // --quiet
+  std::vector<std::string> sets;  // --set KEY=VALUE
+  std::string mod;                // --mod FILE
+};
+
+struct StaticOptions {
+  CommonOptions common;
+  std::optional<double> torque;  // --torque, model units
+};
+
+struct HarrisOptions {
+  CommonOptions common;
+  std::vector<double> torques;   // --torques, model units
+};
+
+int runStatic(const StaticOptions& options, std::ostream& out, std::ostream& err);
+int runHarris(const HarrisOptions& options, std::ostream& out, std::ostream& err);
+int runConvert(const CommonOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace gearopt::cli

@@ -1,0 +1,25 @@
+// User-facing input errors: every problem found in one model (file, .MOD profile, --set options),
+// each already formatted as `FILE:LINE: FIELD = VALUE: what is wrong (expected …)`.
+#pragma once
+
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace gearopt {
+
+class InputError : public std::exception {
+ public:
+  explicit InputError(std::vector<std::string> messages);
+  explicit InputError(std::string message);
+
+  const std::vector<std::string>& messages() const { return messages_; }
+  // All messages, one per line.
+  const char* what() const noexcept override { return joined_.c_str(); }
+
+ private:
+  std::vector<std::string> messages_;
+  std::string joined_;
+};
+
+}  // namespace gearopt

@@ -1,0 +1,92 @@
+#include "src/io/overrides.hpp"
+
+#include <utility>
+
+#include "src/io/numbers.hpp"
+#include "src/io/schema.hpp"
+
+namespace gearopt::io {
+
+namespace {
+
+// Keys that replace another when given (the pair are alternatives).
+const std::vector<std::pair<std::string, std::string>>& supersedes() {
+  static const std::vector<std::pair<std::string, std::string>> pairs = [] {
+    std::vector<std::pair<std::string, std::string>> list;
+    for (const auto gear : kGearNames) {
+      const std::string p = "modification." + std::string(gear) + ".";
+      list.emplace_back(p + "start_percent", p + "start_roll_deg");
+      list.emplace_back(p + "start_roll_deg", p + "start_percent");
+    }
+    list.emplace_back("mesh.center_distance_extension", "mesh.center_distance_code");
+    return list;
+  }();
+  return pairs;
+}
+
+std::string sectionOf(std::string_view key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string_view::npos ? std::string() : std::string(key.substr(0, dot));
+}
+
+std::string knownKeys(std::string_view key) {
+  // Offer the keys of the deepest section the user got right.
+  std::string section = sectionOf(key);
+  while (!section.empty() && !isSection(section)) section = sectionOf(section);
+  std::string list;
+  for (const auto& child : sectionChildren(section)) {
+    list += (list.empty() ? "" : ", ") + (section.empty() ? child : section + "." + child);
+  }
+  return list;
+}
+
+}  // namespace
+
+void applyOverride(ModelTree& tree, std::string_view assignment) {
+  Origin origin;
+  origin.option = "--set " + std::string(assignment);
+  const auto equals = assignment.find('=');
+  if (equals == std::string_view::npos) {
+    tree.problems.push_back({origin, problemText(assignment, "(missing)", "no '=' in the option", "KEY=VALUE")});
+    return;
+  }
+  const std::string key(trim(assignment.substr(0, equals)));
+  const std::string value(trim(assignment.substr(equals + 1)));
+  const KeySpec* spec = key.find('[') == std::string::npos ? findKey(key) : nullptr;
+  if (!spec) {
+    tree.problems.push_back({origin, problemText(key, value, "unknown key", "one of " + knownKeys(key))});
+    return;
+  }
+  if (key == "units") {
+    tree.problems.push_back({origin, problemText(key, value, "the unit system cannot be changed with --set",
+                                                 "values in the model's own units, " + tree.text("units"))});
+    return;
+  }
+  for (const auto& [given, dropped] : supersedes()) {
+    if (given == key) tree.erase(dropped);
+  }
+  // The new value is checked afresh even if the file's value was already reported.
+  tree.reported.erase(key);
+  if (spec->kind != ValueKind::Points) {
+    tree.setScalar(key, value, origin);
+    return;
+  }
+  YAML::Node points;
+  try {
+    points = YAML::Load(value);
+  } catch (const YAML::Exception&) {
+  }
+  if (!points.IsSequence()) {
+    tree.problems.push_back({origin, problemText(key, value, "not a list", "a list like [[5, 0.0004], [30, 0]]")});
+    return;
+  }
+  tree.erase(key);
+  tree.setNode(key, points, origin);
+  for (std::size_t i = 0; i < points.size(); ++i) tree.setOrigin(key + "[" + std::to_string(i) + "]", origin);
+}
+
+void applyOverrides(ModelTree& tree, const std::vector<std::string>& assignments) {
+  for (const auto& assignment : assignments) applyOverride(tree, assignment);
+}
+
+}  // namespace gearopt::io

@@ -1,0 +1,239 @@
+#include "src/io/schema.hpp"
+
+#include <algorithm>
+
+#include "src/io/numbers.hpp"
+#include "models/gear_system.hpp"
+
+namespace gearopt::io {
+
+bool Bound::contains(double value) const {
+  const bool aboveLo = loOpen ? value > lo : value >= lo;
+  const bool belowHi = hiOpen ? value < hi : value <= hi;
+  return aboveLo && belowHi;
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Bound positive() { return {0.0, kInf, true, true}; }
+Bound nonNegative() { return {0.0, kInf, false, true}; }
+Bound closed(double lo, double hi) { return {lo, hi, false, false}; }
+Bound anyNumber() { return {}; }
+
+KeySpec real(std::string key, Quantity quantity, Bound bound, std::string defaultValue,
+             std::string legacy = {}) {
+  KeySpec spec;
+  spec.key = std::move(key);
+  spec.quantity = quantity;
+  spec.bound = bound;
+  spec.required = defaultValue.empty();
+  spec.defaultValue = std::move(defaultValue);
+  spec.legacyName = std::move(legacy);
+  return spec;
+}
+
+KeySpec optionalReal(std::string key, Quantity quantity, Bound bound, std::string legacy = {}) {
+  KeySpec spec = real(std::move(key), quantity, bound, "", std::move(legacy));
+  spec.required = false;
+  return spec;
+}
+
+KeySpec integer(std::string key, Bound bound, std::string defaultValue, std::string legacy = {}) {
+  KeySpec spec = real(std::move(key), Quantity::None, bound, std::move(defaultValue), std::move(legacy));
+  spec.kind = ValueKind::Integer;
+  return spec;
+}
+
+KeySpec flag(std::string key, std::string defaultValue, std::string legacy = {}) {
+  KeySpec spec;
+  spec.key = std::move(key);
+  spec.kind = ValueKind::Bool;
+  spec.defaultValue = std::move(defaultValue);
+  spec.legacyName = std::move(legacy);
+  return spec;
+}
+
+KeySpec choice(std::string key, std::vector<std::string> choices, std::string defaultValue,
+               std::string legacy = {}) {
+  KeySpec spec;
+  spec.key = std::move(key);
+  spec.kind = ValueKind::Choice;
+  spec.choices = std::move(choices);
+  spec.required = defaultValue.empty();
+  spec.defaultValue = std::move(defaultValue);
+  spec.legacyName = std::move(legacy);
+  return spec;
+}
+
+// The legacy plot-code names, in kPlotNames order (manual lines 36-48).
+constexpr const char* kPlotLegacyNames[13] = {"IPmod",   "IPdef",   "IPteS", "IPteD", "IPldS",
+                                              "IPldD",   "IPsfS",   "IPteFTS", "IPteFTD",
+                                              "IPcof",   "IPtqf",   "IPdyS", "IPspd"};
+
+std::vector<KeySpec> buildSchema() {
+  using Q = Quantity;
+  std::vector<KeySpec> keys;
+  KeySpec name;
+  name.key = "name";
+  name.kind = ValueKind::Text;
+  name.legacyName = "title";
+  keys.push_back(name);
+  keys.push_back(choice("units", {"english", "si"}, ""));
+
+  keys.push_back(real("cutter.hob_offset", Q::Length, anyNumber(), "0", "Wcut"));
+  keys.push_back(optionalReal("cutter.diametral_pitch", Q::DiametralPitch, positive(), "DP"));
+  keys.push_back(optionalReal("cutter.module", Q::Module, positive()));
+  keys.push_back(real("cutter.pressure_angle_deg", Q::AngleDeg, {0.0, 45.0, true, true}, "", "PhiDc"));
+  keys.push_back(integer("cutter.teeth", nonNegative(), "0", "NTC"));
+
+  const char* inertiaNames[2] = {"zJ(2)", "zJ(3)"};
+  for (int g = 0; g < 2; ++g) {
+    const std::string p = std::string(kGearNames[g]) + ".";
+    keys.push_back(integer(p + "teeth", {5.0, kInf, false, true}, "", "NT"));
+    keys.push_back(real(p + "outside_diameter", Q::Length, nonNegative(), "0", "OD"));
+    keys.push_back(real(p + "cutter_addendum", Q::None, positive(), "1.0", "Ac"));
+    keys.push_back(real(p + "cutter_edge_radius", Q::None, nonNegative(), "0.4", "RCEG"));
+    keys.push_back(real(p + "clearance", Q::None, nonNegative(), "0.25", "Cs"));
+    keys.push_back(real(p + "youngs_modulus", Q::Pressure, positive(), "", "E"));
+    keys.push_back(real(p + "poisson", Q::None, {0.0, 0.5, false, true}, "0.3", "Poi"));
+    keys.push_back(real(p + "inertia", Q::Inertia, positive(), "", inertiaNames[g]));
+    keys.push_back(real(p + "bore_diameter", Q::Length, nonNegative(), "0"));
+  }
+
+  keys.push_back(real("mesh.face_width", Q::Length, positive(), "", "FW"));
+  keys.push_back(real("mesh.backlash", Q::Length, nonNegative(), "0", "BK"));
+  keys.push_back(flag("mesh.center_distance_code", "", "IDC"));
+  keys.push_back(real("mesh.center_distance_extension", Q::Length, anyNumber(), "0", "CDd"));
+
+  keys.push_back(real("operating.torque", Q::Torque, positive(), "", "AT"));
+  keys.push_back(real("operating.rpm_start", Q::Speed, positive(), "", "rpm1"));
+  keys.push_back(optionalReal("operating.rpm_end", Q::Speed, positive(), "rpm2"));
+  keys.push_back(real("operating.rpm_step", Q::Speed, anyNumber(), "0", "rpmI"));
+  keys.push_back(choice("operating.lubrication", {"buckingham", "ehd"}, "buckingham", "Ilube"));
+  keys.push_back(flag("operating.damping", "true", "Idamp"));
+  keys.push_back(real("operating.mesh_damping_ratio", Q::None, {0.0, 1.0, false, true}, "0.1", "psiG"));
+  keys.push_back(real("operating.shaft_damping_ratio", Q::None, {0.0, 1.0, false, true}, "0.02"));
+
+  keys.push_back(real("drive.motor_inertia", Q::Inertia, positive(), "", "zJ(1)"));
+  keys.push_back(real("drive.load_inertia", Q::Inertia, positive(), "", "zJ(4)"));
+  keys.push_back(real("drive.input_shaft_stiffness", Q::TorsionalStiffness, positive(), "", "Sstif"));
+  keys.push_back(real("drive.output_shaft_stiffness", Q::TorsionalStiffness, positive(), "", "Sstif"));
+
+  keys.push_back(flag("solution.dynamic", "false", "Isoln"));
+  keys.push_back(flag("solution.contact_extension", "true", "Isoln"));
+  keys.push_back(integer("solution.mesh_positions", {16.0, kInf, false, true}, "121"));
+  keys.push_back(choice("solution.elasticity", {"auto", "plane-stress", "plane-strain"}, "auto"));
+
+  for (int g = 0; g < 2; ++g) {
+    const std::string p = "modification." + std::string(kGearNames[g]) + ".";
+    keys.push_back(choice(p + "type",
+                          {"none", "conventional", "linear", "parabolic1", "parabolic2", "digitised"},
+                          "none", "Imod"));
+    keys.push_back(optionalReal(p + "start_percent", Q::None, {0.0, 100.0, true, false}, "Pmod"));
+    keys.push_back(optionalReal(p + "start_roll_deg", Q::AngleDeg, {0.0, 90.0, true, true}, "Pmod"));
+    keys.push_back(real(p + "amount", Q::Length, nonNegative(), "0", "Amod"));
+    keys.push_back(real(p + "scale", Q::None, positive(), "1.0"));
+    KeySpec points;
+    points.key = p + "points";
+    points.kind = ValueKind::Points;
+    points.quantity = Q::Length;  // the deviation; the roll angle is always in degrees
+    keys.push_back(points);
+  }
+
+  for (std::size_t i = 0; i < kPlotNames.size(); ++i) {
+    keys.push_back(integer("plots." + std::string(kPlotNames[i]), closed(0, 3), "0", kPlotLegacyNames[i]));
+  }
+  keys.push_back(integer("plots.device", closed(0, 4), "0", "Idevice"));
+  return keys;
+}
+
+std::string_view stripIndex(std::string_view key) {
+  const auto bracket = key.find('[');
+  return bracket == std::string_view::npos ? key : key.substr(0, bracket);
+}
+
+std::string boundText(const Bound& b, std::string_view unit) {
+  const std::string lo = formatNumber(b.lo);
+  const std::string hi = formatNumber(b.hi);
+  std::string u;
+  if (!unit.empty()) u.append(" ").append(unit);
+  const bool hasLo = b.lo != -kInf;
+  const bool hasHi = b.hi != kInf;
+  if (hasLo && hasHi) {
+    return lo + (b.loOpen ? " < x " : " ≤ x ") + (b.hiOpen ? "< " : "≤ ") + hi + u;
+  }
+  if (hasLo) return std::string(b.loOpen ? "> " : "≥ ") + lo + u;
+  if (hasHi) return std::string(b.hiOpen ? "< " : "≤ ") + hi + u;
+  return unit.empty() ? "" : "in " + std::string(unit);
+}
+
+}  // namespace
+
+std::span<const KeySpec> modelKeys() {
+  static const std::vector<KeySpec> keys = buildSchema();
+  return keys;
+}
+
+const KeySpec* findKey(std::string_view key) {
+  key = stripIndex(key);
+  for (const auto& spec : modelKeys()) {
+    if (spec.key == key) return &spec;
+  }
+  return nullptr;
+}
+
+bool isSection(std::string_view path) {
+  if (path.empty()) return false;
+  for (const auto& spec : modelKeys()) {
+    if (spec.key.size() > path.size() && spec.key.compare(0, path.size(), path) == 0 &&
+        spec.key[path.size()] == '.') {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string> sectionChildren(std::string_view section) {
+  const std::string prefix = section.empty() ? "" : std::string(section) + ".";
+  std::vector<std::string> children;
+  for (const auto& spec : modelKeys()) {
+    if (spec.key.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = spec.key.substr(prefix.size());
+    const std::string child = rest.substr(0, rest.find('.'));
+    if (std::find(children.begin(), children.end(), child) == children.end()) children.push_back(child);
+  }
+  return children;
+}
+
+std::string expectedText(const KeySpec& spec, UnitSystem units) {
+  switch (spec.kind) {
+    case ValueKind::Text:
+      return "text";
+    case ValueKind::Bool:
+      return "true or false";
+    case ValueKind::Choice: {
+      std::string text = "one of";
+      for (std::size_t i = 0; i < spec.choices.size(); ++i) text += (i ? ", " : " ") + spec.choices[i];
+      return text;
+    }
+    case ValueKind::Integer: {
+      const Bound& b = spec.bound;
+      if (b.lo != -kInf && b.hi != kInf) {
+        return "an integer from " + formatNumber(b.lo) + " to " + formatNumber(b.hi);
+      }
+      return "an integer " + boundText(b, "");
+    }
+    case ValueKind::Real: {
+      const std::string range = boundText(spec.bound, unitLabel(spec.quantity, units));
+      return range.empty() ? "a number" : "a number " + range;
+    }
+    case ValueKind::Points:
+      return "a list of [roll angle in deg, deviation in " +
+             std::string(unitLabel(Quantity::Length, units)) + "] pairs";
+  }
+  return {};
+}
+
+}  // namespace gearopt::io

@@ -1,0 +1,403 @@
+#include "src/io/system_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "src/io/input_error.hpp"
+#include "src/io/numbers.hpp"
+#include "src/io/schema.hpp"
+#include "src/io/units.hpp"
+
+namespace gearopt::io {
+
+namespace {
+
+// Reads typed values from the tree, reporting each bad one and carrying on with the default so
+// that one run lists every problem of the file.
+class Checker {
+ public:
+  Checker(const ModelTree& tree, UnitSystem units, std::vector<Problem>& problems)
+      : tree_(tree), units_(units), problems_(problems) {}
+
+  UnitSystem units() const { return units_; }
+  bool given(const std::string& key) const { return tree_.has(key); }
+
+  void report(const std::string& key, std::string_view what, std::string_view expected) {
+    problems_.push_back(problemAt(tree_, key, what, expected));
+  }
+  void report(const std::string& key, std::string_view what) { report(key, what, expectedText(spec(key), units_)); }
+
+  // The value in SI (the spec's quantity; diametral pitch stays in 1/in), or the default.
+  double real(const std::string& key, bool required = false) {
+    const KeySpec& s = spec(key);
+    const double fallback = s.defaultValue.empty() ? 0.0 : *parseReal(s.defaultValue);
+    return validReal(key, required).value_or(toSI(s, fallback));
+  }
+
+  // The value in SI if it is given and valid; nothing when absent or bad (reported).
+  std::optional<double> validReal(const std::string& key, bool required = false) {
+    const auto value = number(key, required, [](std::string_view t) { return parseReal(t); }, "not a number");
+    return value ? std::optional<double>(toSI(spec(key), *value)) : std::nullopt;
+  }
+
+  int integer(const std::string& key) {
+    const KeySpec& s = spec(key);
+    const int fallback = s.defaultValue.empty() ? 0 : *parseInteger(s.defaultValue);
+    const auto value = number(key, false, [](std::string_view t) -> std::optional<double> {
+      const auto i = parseInteger(t);
+      return i ? std::optional<double>(*i) : std::nullopt;
+    }, parseReal(tree_.text(key)) ? "not an integer" : "not a number");
+    return value ? static_cast<int>(*value) : fallback;
+  }
+
+  bool flag(const std::string& key) {
+    const KeySpec& s = spec(key);
+    const bool fallback = s.defaultValue == "true";
+    const auto text = scalar(key, false);
+    if (!text) return fallback;
+    if (const auto value = parseBool(*text)) return *value;
+    report(key, "not true or false", tree_.originOf(key) && tree_.originOf(key)->legacy ? "0 or 1" : "true or false");
+    return fallback;
+  }
+
+  std::string choice(const std::string& key) {
+    const KeySpec& s = spec(key);
+    const auto text = scalar(key, s.required);
+    if (!text) return s.defaultValue;
+    if (std::find(s.choices.begin(), s.choices.end(), *text) != s.choices.end()) return *text;
+    report(key, "unknown value");
+    return s.defaultValue;
+  }
+
+  // Digitised chart points in SI: roll angle (deg → rad), deviation × scale (→ m).
+  std::vector<DigitisedPoint> points(const std::string& key, double scale) {
+    std::vector<DigitisedPoint> result;
+    if (tree_.reported.count(key)) return result;
+    const YAML::Node list = tree_.find(key);
+    const std::string expected = expectedText(spec(key), units_);
+    if (!list.IsDefined()) {
+      report(key, "required for a digitised modification", expected);
+      return result;
+    }
+    if (!list.IsSequence()) {
+      report(key, "not a list", expected);
+      return result;
+    }
+    const double toMetres = scale * siFactor(Quantity::Length, units_);
+    const double toRadians = siFactor(Quantity::AngleDeg, units_);
+    std::optional<double> previous;
+    bool valid = true;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string itemKey = key + "[" + std::to_string(i) + "]";
+      const auto point = pointValue(list[i]);
+      if (!point) {
+        report(itemKey, "not a pair of numbers", "[roll angle in deg, deviation]");
+        valid = false;
+        continue;
+      }
+      const auto [roll, deviation] = *point;
+      if (roll < 0.0) {
+        report(itemKey, "negative roll angle", "a roll angle ≥ 0 deg");
+        valid = false;
+      } else if (previous && roll <= *previous) {
+        report(itemKey, "roll angle not above the previous point's " + formatNumber(*previous) + " deg",
+               "strictly increasing roll angles");
+        valid = false;
+      }
+      previous = roll;
+      result.push_back({roll * toRadians, deviation * toMetres});
+    }
+    if (valid && result.size() < 2) report(key, "fewer than 2 points", "at least 2 points");
+    return result;
+  }
+
+ private:
+  const KeySpec& spec(const std::string& key) const { return *findKey(key); }
+
+  double toSI(const KeySpec& s, double value) const {
+    return s.quantity == Quantity::DiametralPitch ? value : value * siFactor(s.quantity, units_);
+  }
+
+  // The scalar text of a key: nullopt when absent (reported if required) or not a scalar.
+  std::optional<std::string> scalar(const std::string& key, bool required) {
+    if (tree_.reported.count(key)) return std::nullopt;
+    const YAML::Node node = tree_.find(key);
+    if (!node.IsDefined()) {
+      if (required || spec(key).required) report(key, "required");
+      return std::nullopt;
+    }
+    if (!node.IsScalar()) {
+      report(key, "not a single value");
+      return std::nullopt;
+    }
+    return node.Scalar();
+  }
+
+  template <typename Parse>
+  std::optional<double> number(const std::string& key, bool required, Parse parse, std::string_view notA) {
+    const auto text = scalar(key, required);
+    if (!text) return std::nullopt;
+    const auto value = parse(*text);
+    if (!value) {
+      report(key, notA);
+      return std::nullopt;
+    }
+    if (!spec(key).bound.contains(*value)) {
+      report(key, "out of range");
+      return std::nullopt;
+    }
+    return value;
+  }
+
+  static std::optional<std::pair<double, double>> pointValue(const YAML::Node& item) {
+    if (!item.IsSequence() || item.size() != 2 || !item[0].IsScalar() || !item[1].IsScalar()) return std::nullopt;
+    const auto roll = parseReal(item[0].Scalar());
+    const auto deviation = parseReal(item[1].Scalar());
+    if (!roll || !deviation) return std::nullopt;
+    return std::make_pair(*roll, *deviation);
+  }
+
+  const ModelTree& tree_;
+  UnitSystem units_;
+  std::vector<Problem>& problems_;
+};
+
+void readCutter(Checker& c, GearSystem& s) {
+  const bool english = c.units() == UnitSystem::English;
+  s.hobOffset = c.real("cutter.hob_offset");
+  s.hobOffsetUsed = s.hobOffset != 0.0;
+  const std::string wanted = english ? "cutter.diametral_pitch" : "cutter.module";
+  const std::string other = english ? "cutter.module" : "cutter.diametral_pitch";
+  if (c.given(other)) {
+    c.report(other, english ? "a module belongs in an si model" : "a diametral pitch belongs in an english model",
+             wanted + (english ? " in 1/in" : " in mm"));
+  }
+  const double pitch = c.real(wanted, true);
+  s.module = english ? (pitch > 0.0 ? kMetresPerInch / pitch : 0.0) : pitch;
+  s.pressureAngle = c.real("cutter.pressure_angle_deg");
+  s.cutterTeeth = c.integer("cutter.teeth");
+}
+
+void readGear(Checker& c, const std::string& name, GearSpec& g) {
+  const std::string p = name + ".";
+  g.teeth = c.integer(p + "teeth");
+  g.outsideDiameter = c.real(p + "outside_diameter");
+  g.cutterAddendum = c.real(p + "cutter_addendum");
+  g.cutterEdgeRadius = c.real(p + "cutter_edge_radius");
+  g.clearance = c.real(p + "clearance");
+  g.youngsModulus = c.real(p + "youngs_modulus");
+  g.poisson = c.real(p + "poisson");
+  g.inertia = c.real(p + "inertia");
+  g.boreRadius = 0.5 * c.real(p + "bore_diameter");
+}
+
+void readMesh(Checker& c, GearSystem& s) {
+  s.faceWidth = c.real("mesh.face_width");
+  s.backlash = c.real("mesh.backlash");
+  const double extension = c.real("mesh.center_distance_extension");
+  // Legacy IDC decides; without it a non-zero extension means an extended centre distance.
+  s.extendedCenterDistance =
+      c.given("mesh.center_distance_code") ? c.flag("mesh.center_distance_code") : extension != 0.0;
+  s.centerDistanceExtension = s.extendedCenterDistance ? extension : 0.0;
+}
+
+void readOperating(Checker& c, GearSystem& s) {
+  s.torque = c.real("operating.torque");
+  s.rpmStart = c.real("operating.rpm_start");
+  s.rpmEnd = s.rpmStart;
+  if (const auto end = c.validReal("operating.rpm_end")) {
+    if (*end < s.rpmStart) {
+      c.report("operating.rpm_end", "below rpm_start", "≥ rpm_start = " + formatNumber(s.rpmStart) + " rpm");
+    } else {
+      s.rpmEnd = *end;
+    }
+  }
+  const bool stepGiven = c.given("operating.rpm_step");
+  const auto step = c.validReal("operating.rpm_step");
+  s.rpmStep = step.value_or(0.0);
+  if (s.rpmEnd > s.rpmStart && (step || !stepGiven) && !(s.rpmStep > 0.0)) {
+    c.report("operating.rpm_step", "not positive while rpm_end > rpm_start", "> 0 rpm");
+  }
+  s.lubrication = c.choice("operating.lubrication") == "ehd" ? Lubrication::EHD : Lubrication::Buckingham;
+  s.damping = c.flag("operating.damping");
+  s.meshDampingRatio = c.real("operating.mesh_damping_ratio");
+  s.shaftDampingRatio = c.real("operating.shaft_damping_ratio");
+}
+
+void readDrive(Checker& c, GearSystem& s) {
+  s.motorInertia = c.real("drive.motor_inertia");
+  s.loadInertia = c.real("drive.load_inertia");
+  s.inputShaftStiffness = c.real("drive.input_shaft_stiffness");
+  s.outputShaftStiffness = c.real("drive.output_shaft_stiffness");
+}
+
+void readSolution(Checker& c, GearSystem& s) {
+  s.dynamic = c.flag("solution.dynamic");
+  s.contactExtension = c.flag("solution.contact_extension");
+  s.meshPositions = c.integer("solution.mesh_positions");
+  const std::string elasticity = c.choice("solution.elasticity");
+  s.elasticity = elasticity == "plane-stress"   ? Elasticity::PlaneStress
+                 : elasticity == "plane-strain" ? Elasticity::PlaneStrain
+                                                : Elasticity::Auto;
+}
+
+ModificationType modificationType(const std::string& name) {
+  if (name == "conventional") return ModificationType::Conventional;
+  if (name == "linear") return ModificationType::Linear;
+  if (name == "parabolic1") return ModificationType::Parabolic1;
+  if (name == "parabolic2") return ModificationType::Parabolic2;
+  if (name == "digitised") return ModificationType::Digitised;
+  return ModificationType::None;
+}
+
+// Keys a type does not use are ignored, so switching the type with --set needs no clean-up.
+ModificationSpec readModification(Checker& c, std::string_view gear) {
+  const std::string p = "modification." + std::string(gear) + ".";
+  ModificationSpec m;
+  m.type = modificationType(c.choice(p + "type"));
+  switch (m.type) {
+    case ModificationType::Linear:
+    case ModificationType::Parabolic1:
+    case ModificationType::Parabolic2: {
+      const bool percent = c.given(p + "start_percent");
+      const bool roll = c.given(p + "start_roll_deg");
+      if (percent && roll) {
+        c.report(p + "start_roll_deg", "given together with start_percent",
+                 "one of start_percent and start_roll_deg");
+      }
+      if (roll) {
+        m.start = {ReliefStart::Kind::RollAngle, c.real(p + "start_roll_deg")};
+      } else if (percent) {
+        m.start = {ReliefStart::Kind::Percent, c.real(p + "start_percent")};
+      }
+      m.amount = c.real(p + "amount");
+      break;
+    }
+    case ModificationType::Digitised:
+      m.points = c.points(p + "points", c.real(p + "scale"));
+      break;
+    case ModificationType::None:
+    case ModificationType::Conventional:
+      break;
+  }
+  return m;
+}
+
+void readPlots(Checker& c, GearSystem& s) {
+  for (std::size_t i = 0; i < kPlotNames.size(); ++i) s.plots[i] = c.integer("plots." + std::string(kPlotNames[i]));
+  s.plotDevice = c.integer("plots.device");
+}
+
+// Messages grouped by file in order of first appearance (model, then .MOD), then by line; the
+// command line's last.
+std::vector<std::string> orderedMessages(std::vector<Problem> problems) {
+  std::vector<std::string> files;
+  for (const auto& p : problems) {
+    if (p.origin.option.empty() && std::find(files.begin(), files.end(), p.origin.file) == files.end()) {
+      files.push_back(p.origin.file);
+    }
+  }
+  const auto rank = [&](const Problem& p) {
+    if (!p.origin.option.empty()) return std::make_pair(files.size(), 0);
+    const auto file = static_cast<std::size_t>(std::find(files.begin(), files.end(), p.origin.file) - files.begin());
+    return std::make_pair(file, p.origin.line);
+  };
+  std::stable_sort(problems.begin(), problems.end(),
+                   [&](const Problem& a, const Problem& b) { return rank(a) < rank(b); });
+  std::vector<std::string> messages;
+  for (const auto& p : problems) messages.push_back(p.message());
+  return messages;
+}
+
+}  // namespace
+
+GearSystem buildGearSystem(const ModelTree& tree) {
+  std::vector<Problem> problems = tree.problems;
+  if (!tree.readable) throw InputError(orderedMessages(std::move(problems)));
+  UnitSystem units = UnitSystem::English;
+  if (!tree.reported.count("units")) {
+    if (!tree.has("units")) {
+      problems.push_back(problemAt(tree, "units", "required", "english or si"));
+    } else if (const auto parsed = parseUnitSystem(tree.text("units"))) {
+      units = *parsed;
+    } else {
+      problems.push_back(problemAt(tree, "units", "unknown unit system", "english or si"));
+    }
+  }
+  Checker c(tree, units, problems);
+  GearSystem s;
+  s.name = tree.text("name");
+  s.units = units;
+  readCutter(c, s);
+  readGear(c, "pinion", s.pinion);
+  readGear(c, "gear", s.gear);
+  readMesh(c, s);
+  readOperating(c, s);
+  readDrive(c, s);
+  readSolution(c, s);
+  for (int g = 0; g < 2; ++g) s.modification[static_cast<std::size_t>(g)] = readModification(c, kGearNames[g]);
+  readPlots(c, s);
+  if (!problems.empty()) throw InputError(orderedMessages(std::move(problems)));
+  return s;
+}
+
+namespace {
+
+// The inputs behind a quantity the physics derives: the first one locates the message.
+// Alternatives that stand for the same input: a model holds one of each pair.
+std::string presentAlternative(const ModelTree& tree, const std::string& key) {
+  static const std::vector<std::pair<std::string, std::string>> pairs = [] {
+    std::vector<std::pair<std::string, std::string>> list = {{"cutter.diametral_pitch", "cutter.module"}};
+    for (const auto gear : kGearNames) {
+      const std::string p = "modification." + std::string(gear) + ".";
+      list.emplace_back(p + "start_roll_deg", p + "start_percent");
+    }
+    return list;
+  }();
+  for (const auto& [a, b] : pairs) {
+    if (key == a && !tree.has(a) && tree.has(b)) return b;
+    if (key == b && !tree.has(b) && tree.has(a)) return a;
+  }
+  return key;
+}
+
+std::vector<std::string> inputsBehind(const ModelTree& tree, const std::string& field) {
+  if (findKey(field)) return {presentAlternative(tree, field)};
+  if (field == "mesh.contact_ratio") return {"pinion.outside_diameter", "gear.outside_diameter"};
+  if (field.rfind("mesh.", 0) == 0) return {"mesh.center_distance_extension"};
+  for (const auto gear : kGearNames) {
+    const std::string p(gear);
+    // Tooth shape failures (tip inside the base circle, pointed tip, interference) hinge on the
+    // addendum, i.e. the outside diameter.
+    if (field.rfind(p + ".", 0) == 0) return {p + ".outside_diameter"};
+    if (field.rfind("modification." + p + ".", 0) == 0) return {"modification." + p + ".type"};
+  }
+  if (field.rfind("cutter.", 0) == 0) return {"cutter.pressure_angle_deg"};
+  if (field.rfind("operating.", 0) == 0) return {"operating.torque"};
+  if (field.rfind("solution.", 0) == 0) return {"solution.mesh_positions"};
+  return {};
+}
+
+std::string quotedValue(const ModelTree& tree, const std::string& key) {
+  if (tree.has(key)) return valueText(tree.find(key));
+  const KeySpec* spec = findKey(key);
+  return spec && !spec->defaultValue.empty() ? "(default " + spec->defaultValue + ")" : "(missing)";
+}
+
+}  // namespace
+
+std::string modelErrorMessage(const ModelTree& tree, const ModelError& error) {
+  const auto keys = inputsBehind(tree, error.field());
+  if (keys.empty()) return tree.source + ": " + error.field() + ": " + error.message();
+  std::string fields;
+  for (const auto& key : keys) {
+    const Origin* own = tree.originOf(key);
+    fields += (fields.empty() ? "" : ", ") + fieldLabel(key, own ? *own : Origin{}) + " = " + quotedValue(tree, key);
+  }
+  // A derived quantity is named; an input key (or its alternative) speaks for itself.
+  const std::string derived = findKey(error.field()) ? "" : error.field() + ": ";
+  return tree.locate(keys.front()).where() + ": " + fields + ": " + derived + error.message();
+}
+
+}  // namespace gearopt::io

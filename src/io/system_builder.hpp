@@ -1,0 +1,21 @@
+// Model tree → GearSystem: checks every value, converts the source's units to SI.
+#pragma once
+
+#include <string>
+
+#include "src/io/model_tree.hpp"
+#include "models/gear_system.hpp"
+
+namespace gearopt::io {
+
+// Validates the whole tree and builds the SI model. Throws gearopt::InputError holding every
+// problem of the model (the readers' and --set's first, then the validator's), ordered by file
+// and line, each as `FILE:LINE: FIELD = VALUE: what is wrong (expected …)`.
+GearSystem buildGearSystem(const ModelTree& tree);
+
+// The message for a ModelError the physics raised (impossible geometry, contact ratio < 1, …),
+// in the same form, pointing at the input that decides the failing quantity: the key itself, or
+// for derived fields the inputs behind them (mesh.contact_ratio → both outside diameters).
+std::string modelErrorMessage(const ModelTree& tree, const ModelError& error);
+
+}  // namespace gearopt::io

@@ -1,0 +1,35 @@
+// Units of printed and written results: the model's own unit system (CONTRACT.md: option values
+// and summaries in the model's units; JSON always SI).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "models/gear_system.hpp"
+
+namespace gearopt::report {
+
+struct Unit {
+  std::string_view label;   // for people: "in", "lb·in", "N/m"
+  std::string_view suffix;  // for CSV headers: "in", "lbin", "N_per_m"
+  double perSI = 1.0;       // value in this unit = SI value × perSI
+  double fromSI(double si) const { return si * perSI; }
+  double toSI(double value) const { return value / perSI; }
+};
+
+struct UnitSet {
+  Unit length;     // radii, deflections, STE
+  Unit force;      // tooth loads
+  Unit stress;     // fillet stress
+  Unit torque;
+  Unit stiffness;  // mesh and pair stiffness (linear, along the line of action)
+};
+
+// Human summaries: english in, lb, psi, lb·in, lb/in; si mm, N, MPa, N·m, N/m.
+UnitSet summaryUnits(UnitSystem units);
+
+// CSV files: english as the summary; si in base SI units (m, N, Pa, N·m, N/m), the units of an
+// si model file.
+UnitSet fileUnits(UnitSystem units);
+
+}  // namespace gearopt::report

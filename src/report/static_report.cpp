@@ -1,0 +1,265 @@
+#include "src/report/static_report.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include "src/io/units.hpp"
+#include "src/report/csv.hpp"
+#include "src/report/display_units.hpp"
+#include "src/report/text.hpp"
+
+namespace gearopt::report {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+std::string num(double value, int digits = 6) { return significant(value, digits); }
+
+std::string with(double value, std::string_view unit, int digits = 6) {
+  std::string text = num(value, digits);
+  if (!unit.empty()) text.append(" ").append(unit);
+  return text;
+}
+
+// "  label  a  b", columns aligned, no trailing blanks.
+std::string row(std::string_view label, const std::string& a, const std::string& b = {}) {
+  std::string line("  ");
+  line += padRight(label, 31);
+  line += b.empty() ? a : padRight(a, 19);
+  line += b;
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line + "\n";
+}
+
+std::string list(const std::vector<double>& values, std::string_view unit, double scale = 1.0) {
+  std::string text;
+  for (const double v : values) text.append(text.empty() ? "" : ", ").append(num(v * scale));
+  if (text.empty()) text = "none";
+  if (!unit.empty()) text.append(" ").append(unit);
+  return text;
+}
+
+double maxOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+double minOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+
+const ToothGeometry& tooth(const MeshGeometry& g, int gear) { return gear == 0 ? g.pinion : g.gear; }
+
+std::string geometrySummary(const MeshGeometry& g, const UnitSet& u) {
+  std::string text = "Geometry\n" + row("", "pinion", "gear");
+  const auto both = [&](std::string_view label, auto value) {
+    text += row(label, value(g.pinion), value(g.gear));
+  };
+  const auto length = [&](double ToothGeometry::*field) {
+    return [&u, field](const ToothGeometry& t) { return with(u.length.fromSI(t.*field), u.length.label); };
+  };
+  const auto roll = [](double ToothGeometry::*field) {
+    return [field](const ToothGeometry& t) { return with(t.*field * kDegPerRad, "deg", 5); };
+  };
+  both("teeth", [](const ToothGeometry& t) { return std::to_string(t.teeth); });
+  both("pitch radius", length(&ToothGeometry::pitchRadius));
+  both("base radius", length(&ToothGeometry::baseRadius));
+  both("outside radius", length(&ToothGeometry::outsideRadius));
+  both("root radius", length(&ToothGeometry::rootRadius));
+  both("form radius", length(&ToothGeometry::formRadius));
+  both("tip roll angle", roll(&ToothGeometry::tipRoll));
+  both("start of active profile roll", roll(&ToothGeometry::sapRoll));
+  both("form roll angle", roll(&ToothGeometry::formRoll));
+  both("first transition roll angle", roll(&ToothGeometry::firstTransitionRoll));
+  for (int gear = 0; gear < 2; ++gear) {
+    text += row(gear == 0 ? "transition roll angles, pinion" : "transition roll angles, gear",
+                list(tooth(g, gear).transitionRolls, "deg", kDegPerRad));
+  }
+  text += row("centre distance", with(u.length.fromSI(g.centerDistance), u.length.label));
+  text += row("operating pressure angle", with(g.operatingPressureAngle * kDegPerRad, "deg", 5));
+  text += row("base pitch", with(u.length.fromSI(g.basePitch), u.length.label));
+  text += row("contact ratio", num(g.contactRatio, 4));
+  return text;
+}
+
+std::string loadSummary(const StaticReport& r, const UnitSet& u) {
+  const StaticResult& s = r.result;
+  const double maxLoad = maxOf(s.pairLoad);
+  std::string text = "Static solution\n";
+  text += row("torque", with(u.torque.fromSI(s.torque), u.torque.label));
+  text += row("transmitted load W = T/Rb1", with(u.force.fromSI(s.transmittedLoad), u.force.label));
+  text += row("static transmission error PTP", with(u.length.fromSI(s.stePtp), u.length.label, 4));
+  text += row("mesh stiffness mean", with(u.stiffness.fromSI(s.meanMeshStiffness), u.stiffness.label, 4));
+  text += row("mesh stiffness min, max", with(u.stiffness.fromSI(minOf(s.meshStiffness)), u.stiffness.label, 4),
+              with(u.stiffness.fromSI(maxOf(s.meshStiffness)), u.stiffness.label, 4));
+  const std::string share = std::string("(").append(num(100.0 * maxLoad / s.transmittedLoad, 4)).append(" % of W)");
+  text += row("max load on one tooth pair", with(u.force.fromSI(maxLoad), u.force.label), share);
+  text += row("loaded contact ratio", num(s.meanLoadedPairs, 4), "(mean number of loaded pairs)");
+  text += row("max fillet stress, pinion", with(u.stress.fromSI(s.maxFilletStress[0]), u.stress.label, 5));
+  text += row("max fillet stress, gear", with(u.stress.fromSI(s.maxFilletStress[1]), u.stress.label, 5));
+  text += row("natural frequencies", list(r.naturalFrequencies, "Hz"));
+  text += row("mesh positions", std::to_string(s.positions) + " per base pitch",
+              std::to_string(s.pairs) + " tooth pairs");
+  return text;
+}
+
+std::string pairColumn(int pair, std::string_view what, std::string_view suffix) {
+  return "pair" + std::to_string(pair) + "_" + std::string(what) + "_" + std::string(suffix);
+}
+
+// A table over the mesh positions with one column per pair for each of `series`.
+struct Series {
+  std::string what;
+  const std::vector<double>* values;
+  Unit unit;
+};
+std::string perPairTable(const StaticResult& s, const std::vector<Series>& series) {
+  std::vector<std::string> header{"roll_angle_deg"};
+  for (int p = 0; p < s.pairs; ++p) {
+    for (const auto& one : series) header.push_back(pairColumn(p, one.what, one.unit.suffix));
+  }
+  CsvTable table(header);
+  for (int k = 0; k < s.positions; ++k) {
+    std::vector<double> cells{s.rollAngle[static_cast<std::size_t>(k)] * kDegPerRad};
+    for (int p = 0; p < s.pairs; ++p) {
+      const std::size_t i = static_cast<std::size_t>(p) * static_cast<std::size_t>(s.positions) + static_cast<std::size_t>(k);
+      for (const auto& one : series) cells.push_back(one.unit.fromSI((*one.values)[i]));
+    }
+    table.addRow(cells);
+  }
+  return table.text();
+}
+
+std::string steTable(const StaticResult& s, const UnitSet& u) {
+  CsvTable table({"roll_angle_deg", "ste_" + std::string(u.length.suffix),
+                  "mesh_stiffness_" + std::string(u.stiffness.suffix)});
+  for (std::size_t k = 0; k < static_cast<std::size_t>(s.positions); ++k) {
+    table.addRow({s.rollAngle[k] * kDegPerRad, u.length.fromSI(s.ste[k]), u.stiffness.fromSI(s.meshStiffness[k])});
+  }
+  return table.text();
+}
+
+std::string geometryTable(const MeshGeometry& g, const UnitSet& u) {
+  const std::string l(u.length.suffix);
+  CsvTable table({"gear", "y_" + l, "h_" + l});
+  for (int gear = 0; gear < 2; ++gear) {
+    for (const auto& point : tooth(g, gear).outline) {
+      table.addRow(gear == 0 ? "pinion" : "gear", {u.length.fromSI(point.y), u.length.fromSI(point.h)});
+    }
+  }
+  return table.text();
+}
+
+// δ(ε) over each gear's active profile, start of active profile to tip, in its own roll angle.
+std::string modificationTable(const MeshGeometry& g, const Modification& m, const UnitSet& u) {
+  constexpr int kSamples = 101;
+  CsvTable table({"gear", "roll_angle_deg", "deviation_" + std::string(u.length.suffix)});
+  for (int gear = 0; gear < 2; ++gear) {
+    const ToothGeometry& t = tooth(g, gear);
+    for (int i = 0; i < kSamples; ++i) {
+      const double roll = t.sapRoll + (t.tipRoll - t.sapRoll) * i / (kSamples - 1);
+      const double deviation = deviationAt(m.gear[static_cast<std::size_t>(gear)], roll);
+      table.addRow(gear == 0 ? "pinion" : "gear", {roll * kDegPerRad, u.length.fromSI(deviation)});
+    }
+  }
+  return table.text();
+}
+
+nlohmann::ordered_json toothJson(const ToothGeometry& t) {
+  nlohmann::ordered_json j;
+  j["teeth"] = t.teeth;
+  j["pitch_radius_m"] = t.pitchRadius;
+  j["base_radius_m"] = t.baseRadius;
+  j["outside_radius_m"] = t.outsideRadius;
+  j["root_radius_m"] = t.rootRadius;
+  j["form_radius_m"] = t.formRadius;
+  j["tip_roll_deg"] = t.tipRoll * kDegPerRad;
+  j["sap_roll_deg"] = t.sapRoll * kDegPerRad;
+  j["form_roll_deg"] = t.formRoll * kDegPerRad;
+  j["first_transition_roll_deg"] = t.firstTransitionRoll * kDegPerRad;
+  j["transition_roll_deg"] = degrees(t.transitionRolls);
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> perPair(const std::vector<double>& flat, int pairs, int positions) {
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(pairs));
+  for (std::size_t p = 0; p < rows.size(); ++p) {
+    const auto begin = flat.begin() + static_cast<std::ptrdiff_t>(p * static_cast<std::size_t>(positions));
+    rows[p].assign(begin, begin + positions);
+  }
+  return rows;
+}
+
+std::vector<double> degrees(const std::vector<double>& radians) {
+  std::vector<double> result;
+  result.reserve(radians.size());
+  for (const double r : radians) result.push_back(r * kDegPerRad);
+  return result;
+}
+
+std::string staticSummary(const StaticReport& r) {
+  const UnitSet u = summaryUnits(r.system.units);
+  std::string title = r.system.name.empty() ? r.modelFile : r.system.name + " (" + r.modelFile + ")";
+  return title + ": static analysis\n\n" + geometrySummary(r.tables.geometry, u) + "\n" + loadSummary(r, u);
+}
+
+nlohmann::ordered_json staticJson(const StaticReport& r) {
+  const StaticResult& s = r.result;
+  const MeshGeometry& g = r.tables.geometry;
+  const auto pairs = [&](const std::vector<double>& flat) { return perPair(flat, s.pairs, s.positions); };
+  const double maxLoad = maxOf(s.pairLoad);
+  nlohmann::ordered_json j;
+  j["model"] = r.modelFile;
+  j["name"] = r.system.name;
+  j["contact_ratio"] = g.contactRatio;
+  j["torque_Nm"] = s.torque;
+  j["transmitted_load_N"] = s.transmittedLoad;
+  j["converged"] = s.converged;
+  j["mesh_positions"] = s.positions;
+  j["pairs"] = s.pairs;
+  j["roll_angle_deg"] = degrees(s.rollAngle);
+  j["ste_m"] = s.ste;
+  j["ste_ptp_m"] = s.stePtp;
+  j["pair_load_N"] = pairs(s.pairLoad);
+  j["pair_arm_m"] = pairs(s.pairArm);
+  j["pair_stiffness_N_per_m"] = pairs(s.pairStiffness);
+  j["separation_m"] = pairs(s.separation);
+  j["pinion_deflection_m"] = pairs(s.pinionDeflection);
+  j["gear_deflection_m"] = pairs(s.gearDeflection);
+  j["mesh_stiffness_N_per_m"] = s.meshStiffness;
+  j["mean_mesh_stiffness_N_per_m"] = s.meanMeshStiffness;
+  j["min_mesh_stiffness_N_per_m"] = minOf(s.meshStiffness);
+  j["max_mesh_stiffness_N_per_m"] = maxOf(s.meshStiffness);
+  j["max_pair_load_N"] = maxLoad;
+  j["max_load_share"] = maxLoad / s.transmittedLoad;
+  j["loaded_contact_ratio"] = s.meanLoadedPairs;
+  j["max_fillet_stress_Pa"] = {{"pinion", s.maxFilletStress[0]}, {"gear", s.maxFilletStress[1]}};
+  j["pinion_fillet_stress_Pa"] = pairs(s.pinionStress);
+  j["gear_fillet_stress_Pa"] = pairs(s.gearStress);
+  j["natural_frequencies_Hz"] = r.naturalFrequencies;
+  nlohmann::ordered_json geometry;
+  geometry["pinion"] = toothJson(g.pinion);
+  geometry["gear"] = toothJson(g.gear);
+  geometry["center_distance_m"] = g.centerDistance;
+  geometry["operating_pressure_angle_deg"] = g.operatingPressureAngle * kDegPerRad;
+  geometry["base_pitch_m"] = g.basePitch;
+  geometry["line_of_action_length_m"] = g.lineOfActionLength;
+  j["geometry"] = geometry;
+  return j;
+}
+
+std::vector<OutputFile> staticCsvFiles(const StaticReport& r, const std::filesystem::path& folder) {
+  const UnitSet u = fileUnits(r.system.units);
+  const StaticResult& s = r.result;
+  return {
+      {folder / "ste.csv", steTable(s, u)},
+      {folder / "pair_loads.csv", perPairTable(s, {{"load", &s.pairLoad, u.force}})},
+      {folder / "pair_stiffness.csv", perPairTable(s, {{"stiffness", &s.pairStiffness, u.stiffness}})},
+      {folder / "fillet_stress.csv",
+       perPairTable(s, {{"pinion_stress", &s.pinionStress, u.stress}, {"gear_stress", &s.gearStress, u.stress}})},
+      {folder / "deflection.csv", perPairTable(s, {{"pinion_deflection", &s.pinionDeflection, u.length},
+                                                   {"gear_deflection", &s.gearDeflection, u.length},
+                                                   {"separation", &s.separation, u.length}})},
+      {folder / "geometry.csv", geometryTable(r.tables.geometry, u)},
+      {folder / "modification.csv", modificationTable(r.tables.geometry, r.modification, u)},
+  };
+}
+
+}  // namespace gearopt::report

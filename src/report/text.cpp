@@ -1,0 +1,34 @@
+#include "src/report/text.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace gearopt::report {
+
+std::size_t displayWidth(std::string_view text) {
+  // Count the bytes that start a UTF-8 sequence.
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+std::string padRight(std::string_view text, std::size_t width) {
+  const std::size_t length = displayWidth(text);
+  std::string result(text);
+  result.append(length < width ? width - length : 1, ' ');
+  return result;
+}
+
+std::string padLeft(std::string_view text, std::size_t width) {
+  const std::size_t length = displayWidth(text);
+  std::string result(length < width ? width - length : 0, ' ');
+  result.append(text);
+  return result;
+}
+
+std::string significant(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+}  // namespace gearopt::report

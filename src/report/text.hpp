@@ -1,0 +1,21 @@
+// Aligned plain-text columns for the human summaries. Widths count characters, not UTF-8 bytes,
+// so units such as "lb·in" line up.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace gearopt::report {
+
+std::size_t displayWidth(std::string_view text);
+
+// `text` followed by blanks up to `width` characters (at least one blank).
+std::string padRight(std::string_view text, std::size_t width);
+
+// Blanks up to `width` characters, then `text`.
+std::string padLeft(std::string_view text, std::size_t width);
+
+// printf's %.*g: `digits` significant digits.
+std::string significant(double value, int digits);
+
+}  // namespace gearopt::report

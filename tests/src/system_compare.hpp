@@ -1,0 +1,94 @@
+// Field-by-field comparison of two GearSystems (it has no operator==), exact or to a relative
+// tolerance, naming the field that differs.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "models/gear_system.hpp"
+
+namespace gearopt::testing {
+
+class SystemComparer {
+ public:
+  explicit SystemComparer(double relativeTolerance) : tolerance_(relativeTolerance) {}
+
+  void compare(const GearSystem& a, const GearSystem& b) {
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.units, b.units);
+    EXPECT_EQ(a.hobOffsetUsed, b.hobOffsetUsed);
+    real("hobOffset", a.hobOffset, b.hobOffset);
+    real("module", a.module, b.module);
+    real("pressureAngle", a.pressureAngle, b.pressureAngle);
+    EXPECT_EQ(a.cutterTeeth, b.cutterTeeth);
+    gear("pinion", a.pinion, b.pinion);
+    gear("gear", a.gear, b.gear);
+    real("faceWidth", a.faceWidth, b.faceWidth);
+    real("backlash", a.backlash, b.backlash);
+    EXPECT_EQ(a.extendedCenterDistance, b.extendedCenterDistance);
+    real("centerDistanceExtension", a.centerDistanceExtension, b.centerDistanceExtension);
+    real("torque", a.torque, b.torque);
+    real("rpmStart", a.rpmStart, b.rpmStart);
+    real("rpmEnd", a.rpmEnd, b.rpmEnd);
+    real("rpmStep", a.rpmStep, b.rpmStep);
+    EXPECT_EQ(a.lubrication, b.lubrication);
+    EXPECT_EQ(a.damping, b.damping);
+    real("meshDampingRatio", a.meshDampingRatio, b.meshDampingRatio);
+    real("shaftDampingRatio", a.shaftDampingRatio, b.shaftDampingRatio);
+    real("motorInertia", a.motorInertia, b.motorInertia);
+    real("loadInertia", a.loadInertia, b.loadInertia);
+    real("inputShaftStiffness", a.inputShaftStiffness, b.inputShaftStiffness);
+    real("outputShaftStiffness", a.outputShaftStiffness, b.outputShaftStiffness);
+    EXPECT_EQ(a.dynamic, b.dynamic);
+    EXPECT_EQ(a.contactExtension, b.contactExtension);
+    EXPECT_EQ(a.meshPositions, b.meshPositions);
+    EXPECT_EQ(a.elasticity, b.elasticity);
+    for (std::size_t g = 0; g < 2; ++g) modification(g == 0 ? "pinion" : "gear", a.modification[g], b.modification[g]);
+    EXPECT_EQ(a.plots, b.plots);
+    EXPECT_EQ(a.plotDevice, b.plotDevice);
+  }
+
+ private:
+  void real(const std::string& field, double a, double b) {
+    if (tolerance_ == 0.0) {
+      EXPECT_EQ(a, b) << field;
+    } else {
+      EXPECT_NEAR(a, b, tolerance_ * std::max(std::fabs(a), std::fabs(b))) << field;
+    }
+  }
+
+  void gear(const std::string& name, const GearSpec& a, const GearSpec& b) {
+    EXPECT_EQ(a.teeth, b.teeth) << name;
+    real(name + ".outsideDiameter", a.outsideDiameter, b.outsideDiameter);
+    real(name + ".cutterAddendum", a.cutterAddendum, b.cutterAddendum);
+    real(name + ".cutterEdgeRadius", a.cutterEdgeRadius, b.cutterEdgeRadius);
+    real(name + ".clearance", a.clearance, b.clearance);
+    real(name + ".youngsModulus", a.youngsModulus, b.youngsModulus);
+    real(name + ".poisson", a.poisson, b.poisson);
+    real(name + ".inertia", a.inertia, b.inertia);
+    real(name + ".boreRadius", a.boreRadius, b.boreRadius);
+  }
+
+  void modification(const std::string& name, const ModificationSpec& a, const ModificationSpec& b) {
+    EXPECT_EQ(a.type, b.type) << name;
+    EXPECT_EQ(a.start.kind, b.start.kind) << name;
+    real(name + ".start", a.start.value, b.start.value);
+    real(name + ".amount", a.amount, b.amount);
+    ASSERT_EQ(a.points.size(), b.points.size()) << name;
+    for (std::size_t i = 0; i < a.points.size(); ++i) {
+      real(name + ".points.roll", a.points[i].rollAngle, b.points[i].rollAngle);
+      real(name + ".points.deviation", a.points[i].deviation, b.points[i].deviation);
+    }
+  }
+
+  double tolerance_;
+};
+
+inline void expectSameSystem(const GearSystem& a, const GearSystem& b) { SystemComparer(0.0).compare(a, b); }
+inline void expectNearSystem(const GearSystem& a, const GearSystem& b, double tolerance) {
+  SystemComparer(tolerance).compare(a, b);
+}
+
+}  // namespace gearopt::testing
