@@ -116,7 +116,7 @@ class ProfileReader {
     }
     problem(lastLine + 1, problemText(key("points"), "(" + std::to_string(points.size()) + " points)",
                                       "no end marker after the " + gearName() + "'s profile",
-                                      "a line with a negative roll angle and a dummy value, e.g. \"-1.0 0.0\""));
+                                      "a line with a negative roll angle and a second value, e.g. \"-1.0 0.0\""));
     tree_.reported.insert(key("points"));
     return i;
   }

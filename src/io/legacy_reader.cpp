@@ -277,8 +277,9 @@ class LegacyReader {
     return std::nullopt;
   }
 
-  // A placeholder the program does not use still has to be a number (Fortran reads it as one).
-  void placeholder(int n, const std::string& token, const std::string& field, const std::string& why) {
+  // A value the program does not use (the manual's "place holder") still has to be a number:
+  // Fortran reads it as one.
+  void unusedNumber(int n, const std::string& token, const std::string& field, const std::string& why) {
     if (!parseReal(token)) {
       problem(n, problemText(field, token, "not a number", "a number; " + why));
     }
@@ -323,7 +324,7 @@ class LegacyReader {
     if (*icut == 1) {
       store(3, "cutter.hob_offset", (*tokens)[1]);
     } else {
-      placeholder(3, (*tokens)[1], label("cutter.hob_offset"), "unused when Icut = 0");
+      unusedNumber(3, (*tokens)[1], label("cutter.hob_offset"), "unused when Icut = 0");
       store(3, "cutter.hob_offset", "0");
     }
   }
@@ -374,7 +375,7 @@ class LegacyReader {
       const std::string prefix = "modification." + std::string(kGearNames[g]) + ".";
       const std::string& token = (*tokens)[static_cast<std::size_t>(g)];
       if (!reliefWithStart()) {
-        placeholder(33, token, prefix + "start (Pmod)", "unused by this modification type");
+        unusedNumber(33, token, prefix + "start (Pmod)", "unused by this modification type");
         continue;
       }
       // Pmod < 0 gives the start as a roll angle |Pmod| (manual, notes to lines 31-34).
@@ -396,7 +397,7 @@ class LegacyReader {
       if (reliefWithStart()) {
         store(34, key, token);
       } else {
-        placeholder(34, token, label(key), "unused by this modification type");
+        unusedNumber(34, token, label(key), "unused by this modification type");
       }
     }
   }

@@ -93,8 +93,8 @@ std::string loadSummary(const StaticReport& r, const UnitSet& u) {
   text += row("max fillet stress, pinion", with(u.stress.fromSI(s.maxFilletStress[0]), u.stress.label, 5));
   text += row("max fillet stress, gear", with(u.stress.fromSI(s.maxFilletStress[1]), u.stress.label, 5));
   text += row("natural frequencies", list(r.naturalFrequencies, "Hz"));
-  text += row("mesh positions", std::to_string(s.positions) + " per base pitch",
-              std::to_string(s.pairs) + " tooth pairs");
+  text += row("mesh positions", std::to_string(s.positions) + " per base pitch, " + std::to_string(s.pairs) +
+                                   " tooth pairs tracked");
   return text;
 }
 
