@@ -32,6 +32,4 @@ std::vector<double> naturalFrequencies(const GearSystem& sys, const MeshGeometry
   return hz;
 }
 
-double meshFrequency(const GearSystem& sys, double rpm) { return sys.pinion.teeth * rpm / 60.0; }
-
 }  // namespace gearopt

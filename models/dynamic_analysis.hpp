@@ -12,7 +12,4 @@ namespace gearopt {
 std::vector<double> naturalFrequencies(const GearSystem& system, const MeshGeometry& geometry,
                                        double meanMeshStiffness);
 
-// Mesh frequency f_m = N1 n1 / 60 (Hz) at pinion speed n1 (rpm).
-double meshFrequency(const GearSystem& system, double rpm);
-
 }  // namespace gearopt

@@ -316,7 +316,6 @@ MeshTables buildMeshTables(const GearSystem& sys, const MeshGeometry& g) {
   t.geometry = g;
   t.positions = sys.meshPositions;
   t.contactExtension = sys.contactExtension;
-  t.baseRadiusPinion = g.pinion.baseRadius;
   t.modulusPinion = effectiveModulus(sys, g.pinion.youngsModulus, g.pinion.poisson);
   t.modulusGear = effectiveModulus(sys, g.gear.youngsModulus, g.gear.poisson);
   t.combinedModulus = 1.0 / ((1 - g.pinion.poisson * g.pinion.poisson) / g.pinion.youngsModulus +

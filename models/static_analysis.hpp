@@ -25,7 +25,6 @@ struct MeshTables {
   MeshGeometry geometry;
   int positions = 0;         // M, samples per base pitch
   int pairs = 0;             // P
-  double baseRadiusPinion = 0.0;
   std::vector<double> referenceRoll;  // pinion roll angle of each position (rad), size M
 
   std::vector<PairZone> zone;
