@@ -59,11 +59,10 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 # models/: the DANST physics. No I/O.
 file(GLOB GEAROPT_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.cpp)
 add_library(gearopt_models STATIC ${GEAROPT_MODEL_SOURCES})
-# Installed, the headers keep their folders under include/gearopt/ (gearopt/models/…, gearopt/optim/…,
-# gearopt/gearopt.hpp); include/gearopt is on the path too so that their own "models/…" includes resolve.
+# Installed, the headers live under include/gearopt/ and include each other as <gearopt/…>
+# (cmake/install_headers.cmake): a consumer's include path holds include/ alone.
 target_include_directories(gearopt_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gearopt>)
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gearopt_models PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(gearopt_models PRIVATE ${GEAROPT_WARNINGS})
 
@@ -101,10 +100,13 @@ if(GEAROPT_MPI)
   list(APPEND GEAROPT_DEPENDENCY_VERSIONS "MPI=${MPI_CXX_VERSION}")
 endif()
 
-# src/: the application (input, command line, reports).
-file(GLOB_RECURSE GEAROPT_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM GEAROPT_APP_SOURCES ${PROJECT_SOURCE_DIR}/src/main.cpp)
-list(FILTER GEAROPT_APP_SOURCES EXCLUDE REGEX "/src/python/")
+# src/: the core (input, studies, the computation layer, the parallel runners, reports, the C++
+# facade) and, apart from it, the faces that need more: the command line (CLI11) and the Python
+# module (pybind11).
+file(GLOB_RECURSE GEAROPT_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM GEAROPT_CORE_SOURCES ${PROJECT_SOURCE_DIR}/src/main.cpp)
+list(FILTER GEAROPT_CORE_SOURCES EXCLUDE REGEX "/src/(python|cli)/")
+file(GLOB GEAROPT_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 # The git commit, found at every build (not only at configure time) by cmake/build_info.cmake; the
 # file is rewritten only when the commit or a version changes.
 set(GEAROPT_BUILD_INFO_CPP ${PROJECT_BINARY_DIR}/generated/build_info_values.cpp)
@@ -113,39 +115,44 @@ add_custom_target(gearopt_build_info
           "-DVERSIONS=${GEAROPT_DEPENDENCY_VERSIONS}" -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${GEAROPT_BUILD_INFO_CPP}
   COMMENT "" VERBATIM)
-add_library(gearopt_app STATIC ${GEAROPT_APP_SOURCES} ${GEAROPT_BUILD_INFO_CPP})
-add_dependencies(gearopt_app gearopt_build_info)
-target_link_libraries(gearopt_app PUBLIC gearopt_optim yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
-                      PkgConfig::PLPLOT)
-target_compile_definitions(gearopt_app PUBLIC GEAROPT_VERSION="${PROJECT_VERSION}")
+add_library(gearopt_core STATIC ${GEAROPT_CORE_SOURCES} ${GEAROPT_BUILD_INFO_CPP})
+add_dependencies(gearopt_core gearopt_build_info)
+target_link_libraries(gearopt_core PUBLIC gearopt_optim yaml-cpp nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
+target_compile_definitions(gearopt_core PUBLIC GEAROPT_VERSION="${PROJECT_VERSION}")
 if(GEAROPT_MPI)
-  # Only src/map/batch.cpp talks to MPI: the definition stays private, the library links it.
-  target_link_libraries(gearopt_app PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(gearopt_app PRIVATE GEAROPT_MPI=1)
+  # Only src/parallel/batch.cpp talks to MPI: the definition stays private, the library links it.
+  target_link_libraries(gearopt_core PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(gearopt_core PRIVATE GEAROPT_MPI=1)
 endif()
-target_compile_options(gearopt_app PRIVATE ${GEAROPT_WARNINGS})
+target_compile_options(gearopt_core PRIVATE ${GEAROPT_WARNINGS})
+
+# The command line: CLI11 is its alone.
+add_library(gearopt_cli STATIC ${GEAROPT_CLI_SOURCES})
+target_link_libraries(gearopt_cli PUBLIC gearopt_core PRIVATE CLI11::CLI11)
+target_compile_options(gearopt_cli PRIVATE ${GEAROPT_WARNINGS})
 
 add_executable(gearopt src/main.cpp)
-target_link_libraries(gearopt PRIVATE gearopt_app)
+target_link_libraries(gearopt PRIVATE gearopt_cli)
 target_compile_options(gearopt PRIVATE ${GEAROPT_WARNINGS})
 
-# The C++ package: find_package(gearopt) → gearopt::gearopt, the libraries and their dependencies
-# (cmake/gearoptConfig.cmake.in finds those again). The public headers are the physics (models/),
-# the searches and fits (optim/) and the facade src/api/gearopt.hpp; everything they include is
-# installed with them (scripts/test-package.sh checks it).
+# The C++ package: find_package(gearopt) → gearopt::gearopt, the core without the command line,
+# and its dependencies (cmake/gearoptConfig.cmake.in finds those again). The public headers are
+# the facade src/api/gearopt.hpp and what it includes, installed under include/gearopt/ with their
+# includes as <gearopt/…> (cmake/install_headers.cmake; scripts/test-package.sh checks them).
 add_library(gearopt_package INTERFACE)
-target_link_libraries(gearopt_package INTERFACE gearopt_app)
+target_link_libraries(gearopt_package INTERFACE gearopt_core)
 add_library(gearopt::gearopt ALIAS gearopt_package)
 set_target_properties(gearopt_package PROPERTIES EXPORT_NAME gearopt)
 set_target_properties(gearopt_models PROPERTIES EXPORT_NAME models)
 set_target_properties(gearopt_optim PROPERTIES EXPORT_NAME optim)
-set_target_properties(gearopt_app PROPERTIES EXPORT_NAME app)
+set_target_properties(gearopt_core PROPERTIES EXPORT_NAME core)
 install(TARGETS gearopt)
-install(TARGETS gearopt_models gearopt_optim gearopt_app gearopt_package EXPORT gearoptTargets
+install(TARGETS gearopt_models gearopt_optim gearopt_core gearopt_package EXPORT gearoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gearopt/models FILES_MATCHING PATTERN "*.hpp")
-install(DIRECTORY optim/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gearopt/optim FILES_MATCHING PATTERN "*.hpp")
-install(FILES src/api/gearopt.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gearopt)
+install(CODE "set(GEAROPT_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\")
+set(GEAROPT_HEADER_ROOT \"src/api/gearopt.hpp\")
+set(GEAROPT_INCLUDE_DESTINATION \"${CMAKE_INSTALL_INCLUDEDIR}/gearopt\")")
+install(SCRIPT cmake/install_headers.cmake)
 set(GEAROPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gearopt)
 install(EXPORT gearoptTargets NAMESPACE gearopt:: DESTINATION ${GEAROPT_CMAKE_DIR})
 configure_package_config_file(cmake/gearoptConfig.cmake.in ${PROJECT_BINARY_DIR}/gearoptConfig.cmake
@@ -164,7 +171,7 @@ if(GEAROPT_BUILD_PYTHON)
   find_package(pybind11 2.6 CONFIG REQUIRED)
   pybind11_add_module(gearopt_python MODULE NO_EXTRAS ${PROJECT_SOURCE_DIR}/src/python/module.cpp
                       ${PROJECT_SOURCE_DIR}/src/python/convert.cpp)
-  target_link_libraries(gearopt_python PRIVATE gearopt_app)
+  target_link_libraries(gearopt_python PRIVATE gearopt_core)
   target_compile_options(gearopt_python PRIVATE ${GEAROPT_WARNINGS})
   # build/python/gearopt.cpython-*.so: PYTHONPATH=build/python python3 -c "import gearopt"
   set_target_properties(gearopt_python PROPERTIES OUTPUT_NAME gearopt
@@ -182,7 +189,7 @@ if(GEAROPT_BUILD_TESTS)
   pkg_check_modules(TEST_EXPAT REQUIRED IMPORTED_TARGET expat)
   file(GLOB_RECURSE GEAROPT_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(gearopt_tests ${GEAROPT_TEST_SOURCES})
-  target_link_libraries(gearopt_tests PRIVATE gearopt_app GTest::gtest GTest::gtest_main PkgConfig::TEST_PNG
+  target_link_libraries(gearopt_tests PRIVATE gearopt_core GTest::gtest GTest::gtest_main PkgConfig::TEST_PNG
                         PkgConfig::TEST_EXPAT)
   target_compile_options(gearopt_tests PRIVATE ${GEAROPT_WARNINGS})
   target_compile_definitions(gearopt_tests PRIVATE
@@ -200,7 +207,7 @@ if(GEAROPT_BUILD_BENCH)
   file(GLOB GEAROPT_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
   if(GEAROPT_BENCH_SOURCES)
     add_executable(gearopt_bench ${GEAROPT_BENCH_SOURCES})
-    target_link_libraries(gearopt_bench PRIVATE gearopt_app benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(gearopt_bench PRIVATE gearopt_core benchmark::benchmark benchmark::benchmark_main)
     target_compile_definitions(gearopt_bench PRIVATE GEAROPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()

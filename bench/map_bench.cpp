@@ -5,8 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 
-#include "src/map/map_run.hpp"
+#include "src/analysis/map.hpp"
 #include "src/study/study_config.hpp"
 
 namespace gearopt {
@@ -15,15 +16,18 @@ namespace {
 void BM_ContactRatioMapTest1(benchmark::State& state) {
   const study::Study s =
       study::loadStudy(std::string(GEAROPT_SOURCE_DIR) + "/configs/studies/TEST-1-contact-ratio-map.yaml");
-  map::MapResult r;
+  // GEAROPT_THREADS as the command line reads it (0: all the CPUs this process may use).
+  const char* threads = std::getenv("GEAROPT_THREADS");
+  const analysis::MapRequest request{s, threads ? static_cast<unsigned>(std::atoi(threads)) : 0u, {}};
+  study::MapResult r;
   for (auto _ : state) {
-    r = map::runMap(s);
+    r = analysis::runMap(request);
     benchmark::DoNotOptimize(r.points.data());
   }
   std::size_t settled = 0, computed = 0;
   double highest = 0.0;
-  for (const map::MapPoint& p : r.points) {
-    if (p.status == map::PointStatus::Ok || p.status == map::PointStatus::Unsettled) ++computed;
+  for (const study::MapPoint& p : r.points) {
+    if (p.status == study::PointStatus::Ok || p.status == study::PointStatus::Unsettled) ++computed;
     if (p.settled) ++settled;
     if (!p.values.empty() && std::isfinite(p.values.front())) highest = std::max(highest, p.values.front());
   }

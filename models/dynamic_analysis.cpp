@@ -328,8 +328,6 @@ DynamicWorkspace buildDynamicWorkspace(const GearSystem& system, double torque) 
 
 namespace {
 
-std::atomic<unsigned> gDefaultThreads{0};
-
 // Runs `work(i)` for i in [0, count) on `threads` threads, items taken in order. When `stop`
 // becomes true no further item is started; returns how many leading items were completed (all of
 // them unless stopped). The first exception is rethrown after every thread has finished.
@@ -374,11 +372,7 @@ std::size_t runInOrder(std::size_t count, unsigned threads, const std::atomic<bo
 
 }  // namespace
 
-void setDefaultThreadCount(unsigned threads) { gDefaultThreads = threads; }
-
 unsigned defaultThreadCount() {
-  const unsigned set = gDefaultThreads.load();
-  if (set > 0) return set;
   cpu_set_t cpus;
   CPU_ZERO(&cpus);
   if (sched_getaffinity(0, sizeof(cpus), &cpus) == 0) {
@@ -439,16 +433,9 @@ std::vector<DynamicResult> sweepDynamic(const DriveTrain& drive, const DynamicMe
                       stop);
 }
 
-namespace {
-DynamicBatchRunner gBatchRunner;
-}  // namespace
-
-void setDynamicBatchRunner(DynamicBatchRunner runner) { gBatchRunner = std::move(runner); }
-
 std::vector<DynamicResult> solveDynamicBatch(const DriveTrain& drive, const DynamicMesh& mesh,
                                              const std::vector<double>& rpms, const std::vector<const WarmStart*>& warm,
                                              unsigned threads) {
-  if (gBatchRunner) return gBatchRunner(drive, mesh, rpms, warm);
   std::vector<DynamicResult> results(rpms.size());
   runInOrder(rpms.size(), threads, nullptr, [&](std::size_t i) {
     DynamicOptions o;
@@ -524,21 +511,14 @@ std::vector<double> zoomSpeeds(const std::vector<DynamicResult>& survey) {
   return added;
 }
 
-std::vector<DynamicResult> refinedSweep(const DriveTrain& drive, const DynamicMesh& mesh,
-                                        const std::vector<double>& rpms, unsigned threads,
-                                        const std::function<void(int, int)>& progress, const std::atomic<bool>* stop) {
-  int offset = 0, total = static_cast<int>(rpms.size());
-  const auto count = [&](int done, int) {
-    if (progress) progress(offset + done, total);
-  };
-  std::vector<DynamicResult> results = sweepDynamic(drive, mesh, rpms, {}, threads, count, stop);
-  if (results.size() < rpms.size() || rpms.size() < 2) return results;
+std::vector<DynamicResult> refineSurvey(const DriveTrain& drive, const std::vector<double>& rpms,
+                                        const ChunkedSurvey& survey, const std::function<bool()>& stopped) {
+  std::vector<DynamicResult> results = survey(rpms, [](std::size_t) -> const WarmStart* { return nullptr; });
+  if (results.size() < rpms.size() || rpms.size() < 2 || stopped()) return results;
   // Each batch of added speeds is a survey of its own; the first speed of each of its chunks
   // starts from the orbit of the nearest lower speed already solved.
   const auto add = [&](const std::vector<double>& more) {
-    if (more.empty() || (stop && stop->load())) return false;
-    offset = total;
-    total += static_cast<int>(more.size());
+    if (more.empty() || stopped()) return false;
     const std::vector<DynamicResult> known = results;
     const auto below = [&](std::size_t i) -> const WarmStart* {
       const DynamicResult* nearest = nullptr;
@@ -547,7 +527,7 @@ std::vector<DynamicResult> refinedSweep(const DriveTrain& drive, const DynamicMe
       }
       return nearest && nearest->next.valid ? &nearest->next : nullptr;
     };
-    std::vector<DynamicResult> extra = surveyChunks(drive, mesh, more, {}, below, threads, count, stop);
+    std::vector<DynamicResult> extra = survey(more, below);
     for (DynamicResult& r : extra) r.refined = true;
     results.insert(results.end(), std::make_move_iterator(extra.begin()), std::make_move_iterator(extra.end()));
     std::stable_sort(results.begin(), results.end(),
@@ -562,6 +542,21 @@ std::vector<DynamicResult> refinedSweep(const DriveTrain& drive, const DynamicMe
     if (!add(zoomSpeeds(results))) break;
   }
   return results;
+}
+
+std::vector<DynamicResult> refinedSweep(const DriveTrain& drive, const DynamicMesh& mesh,
+                                        const std::vector<double>& rpms, unsigned threads,
+                                        const std::function<void(int, int)>& progress, const std::atomic<bool>* stop) {
+  int offset = 0, total = 0;
+  const auto count = [&](int done, int) {
+    if (progress) progress(offset + done, total);
+  };
+  const auto survey = [&](const std::vector<double>& speeds, const FirstWarm& first) {
+    offset = total;
+    total += static_cast<int>(speeds.size());
+    return surveyChunks(drive, mesh, speeds, {}, first, threads, count, stop);
+  };
+  return refineSurvey(drive, rpms, survey, [&] { return stop != nullptr && stop->load(); });
 }
 
 std::vector<double> amplitudeSpectrum(const std::vector<double>& samples) {

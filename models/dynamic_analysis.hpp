@@ -414,9 +414,8 @@ DynamicWorkspace buildDynamicWorkspace(const GearSystem& system, double torque);
 // Surveys.
 
 // The thread count a survey uses when asked for 0: the CPUs this process may run on
-// (sched_getaffinity) unless set here (the command line sets it from --threads or
-// GEAROPT_THREADS). Results never depend on it.
-void setDefaultThreadCount(unsigned threads);  // 0 = the CPUs available
+// (sched_getaffinity). Callers that want fewer say so in each call (the command line's --threads
+// and GEAROPT_THREADS, the Python module's set_threads); results never depend on it.
 unsigned defaultThreadCount();
 
 // Speeds of a survey are solved in chunks of this many consecutive speeds: the first of a chunk
@@ -440,13 +439,6 @@ std::vector<DynamicResult> solveDynamicBatch(const DriveTrain& drive, const Dyna
                                              const std::vector<double>& rpms,
                                              const std::vector<const WarmStart*>& warm, unsigned threads = 0);
 
-// Where solveDynamicBatch runs its items: on threads here, unless the application installs a
-// runner (MPI ranks, src/map/distributed_sweep.hpp), which must return every result in item order
-// to every caller, as the threads would. Empty = threads.
-using DynamicBatchRunner = std::function<std::vector<DynamicResult>(
-    const DriveTrain&, const DynamicMesh&, const std::vector<double>& rpms, const std::vector<const WarmStart*>& warm)>;
-void setDynamicBatchRunner(DynamicBatchRunner runner);
-
 // Where a survey should add speeds (README "Refinement"), from its results in ascending speed:
 // (a) around every resonance speed f_n/h (h = 1 … kMaxHarmonic) inside the range whose nearest
 // survey speed is farther than a quarter of the mode's half-power half-width ζ_n n_r: speeds
@@ -460,14 +452,28 @@ std::vector<double> refinementSpeeds(const DriveTrain& drive, const std::vector<
 // 2 × max(0.5 rpm, 10⁻⁴ of its speed).
 std::vector<double> zoomSpeeds(const std::vector<DynamicResult>& survey);
 
+// How a survey's speeds are solved: in chunks of kSurveyChunk consecutive speeds as sweepDynamic
+// solves them, the first of each chunk from `firstWarm(i)` (its static state when null), the
+// others from their predecessor's orbit; returns the completed prefix of `rpms`. On this
+// process's threads (refinedSweep) or across MPI ranks (src/parallel/distributed.hpp): the same
+// results either way.
+using FirstWarm = std::function<const WarmStart*(std::size_t speed)>;
+using ChunkedSurvey = std::function<std::vector<DynamicResult>(const std::vector<double>& rpms, const FirstWarm& first)>;
+
 // A survey of `rpms` (ascending) refined as `gearopt sweep` does: the survey, then the speeds of
 // refinementSpeeds() as a survey of their own, then up to 10 rounds of zoomSpeeds(); the added
 // results are marked `refined` and merged in ascending speed. The first speed of each chunk of
 // added speeds starts from the orbit of the nearest lower speed already solved (near a jump two
-// motions coexist: the added speeds follow the branch an ascending sweep follows). Each batch is
-// chunked as sweepDynamic, so the result does not depend on the thread count.
-// `progress(done, total)` counts over all batches (total grows as speeds are added). On `stop`,
-// the speeds completed so far (see sweepDynamic) and no further batch.
+// motions coexist: the added speeds follow the branch an ascending sweep follows). `stopped()` is
+// asked after the survey and before each added batch (the same number of times on every MPI rank);
+// once it is true no further batch starts.
+std::vector<DynamicResult> refineSurvey(const DriveTrain& drive, const std::vector<double>& rpms,
+                                        const ChunkedSurvey& survey, const std::function<bool()>& stopped);
+
+// refineSurvey on `threads` threads: each batch is chunked as sweepDynamic, so the result does
+// not depend on the thread count. `progress(done, total)` counts over all batches (total grows as
+// speeds are added). On `stop`, the speeds completed so far (see sweepDynamic) and no further
+// batch.
 std::vector<DynamicResult> refinedSweep(const DriveTrain& drive, const DynamicMesh& mesh,
                                         const std::vector<double>& rpms, unsigned threads = 0,
                                         const std::function<void(int done, int total)>& progress = {},

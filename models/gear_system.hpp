@@ -6,11 +6,16 @@
 #include <array>
 #include <exception>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace gearopt {
+
+// Angles are radians inside and degrees at the edges (model files, *_deg JSON keys, summaries).
+inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // english: in, lb, psi; si: m, N, Pa (module in mm); metric: mm, µm for deviations, N, MPa
 // (src/io/units.hpp holds the one table of what each system uses).

@@ -51,11 +51,4 @@ void runBatch(std::size_t items, const std::function<void(std::size_t, unsigned)
   if (failure) std::rethrow_exception(failure);
 }
 
-namespace {
-ItemDistributor gDistributor;
-}  // namespace
-
-void setItemDistributor(ItemDistributor distributor) { gDistributor = std::move(distributor); }
-const ItemDistributor& itemDistributor() { return gDistributor; }
-
 }  // namespace gearopt::optim

@@ -3,12 +3,11 @@
 // a count of work items and a function of (item, worker) and returns when every item is done;
 // results go into slots the caller indexes by item, so they come back in item order and depend
 // on the item alone, never on which thread computed it (any thread count gives the same bytes).
-// Across MPI ranks, an item distributor (below) takes the items whose results are bytes.
+// Across MPI ranks, the caller hands in an item distributor instead (optim/runners.hpp).
 #pragma once
 
 #include <cstddef>
 #include <functional>
-#include <string>
 #include <vector>
 
 namespace gearopt::optim {
@@ -36,15 +35,5 @@ std::vector<Result> mapBatch(std::size_t items, Fn&& fn, unsigned threads = 0) {
       items, [&](std::size_t item, unsigned worker) { results[item] = fn(item, workspaces[worker]); }, threads);
   return results;
 }
-
-// Items whose results are bytes, spread across processes. An MPI command (src/map,
-// DistributedObjectives) installs a distributor for its duration; every process then makes the
-// same calls in the same order (they run the same search) and gets every item's result, in item
-// order. Item i's result must depend on i alone, as for runBatch. Without a distributor (one
-// process, the Python module) callers run their items with runBatch.
-using ItemWork = std::function<std::string(std::size_t item)>;
-using ItemDistributor = std::function<std::vector<std::string>(std::size_t items, const ItemWork& work)>;
-void setItemDistributor(ItemDistributor distributor);
-const ItemDistributor& itemDistributor();
 
 }  // namespace gearopt::optim

@@ -9,14 +9,14 @@
 namespace gearopt::optim {
 
 DynamicObjective::DynamicObjective(ObjectiveKind kind, const GearSystem& system, const MeshTables& tables,
-                                   double torque, std::vector<double> speeds, unsigned threads,
+                                   double torque, std::vector<double> speeds, Runners runners,
                                    DynamicObjectiveOptions options)
     : kind_(kind),
       system_(system),
       tables_(tables),
       torque_(torque),
       speeds_(std::move(speeds)),
-      threads_(threads),
+      runners_(std::move(runners)),
       options_(options) {
   if (!isDynamic(kind)) throw std::invalid_argument("DynamicObjective: not a dynamic objective");
   if (speeds_.empty()) throw std::invalid_argument("DynamicObjective: empty speed band");
@@ -38,7 +38,8 @@ double DynamicObjective::operator()(const Modification& mod) {
   if (options_.warmStart) {
     for (std::size_t i = 0; i < speeds_.size(); ++i) warm[i] = warm_[i].valid ? &warm_[i] : nullptr;
   }
-  last_ = solveDynamicBatch(drive, mesh, speeds_, warm, threads_);
+  last_ = runners_.dynamicBatch ? runners_.dynamicBatch(drive, mesh, speeds_, warm)
+                                : solveDynamicBatch(drive, mesh, speeds_, warm, runners_.threads);
   bool unsettled = false;
   for (std::size_t i = 0; i < last_.size(); ++i) {
     const DynamicResult& r = last_[i];

@@ -10,6 +10,7 @@
 
 #include "models/dynamic_analysis.hpp"
 #include "optim/objective.hpp"
+#include "optim/runners.hpp"
 
 namespace gearopt::optim {
 
@@ -27,13 +28,14 @@ struct DynamicObjectiveOptions {
 class DynamicObjective final : public Objective {
  public:
   // `kind` is DynamicFactor, DynamicLoadFactor, DynamicLoad, DteRms or DynamicLoadRms; `speeds` in
-  // rpm (one or a band), `torque` N·m. `system` and `tables` must outlive the objective. threads = 0:
-  // all CPUs.
+  // rpm (one or a band), `torque` N·m. `system` and `tables` must outlive the objective. The band's
+  // speeds run on runners.dynamicBatch, else on runners.threads (0: all CPUs).
   DynamicObjective(ObjectiveKind kind, const GearSystem& system, const MeshTables& tables, double torque,
-                   std::vector<double> speeds, unsigned threads = 0, DynamicObjectiveOptions options = {});
+                   std::vector<double> speeds, Runners runners = {}, DynamicObjectiveOptions options = {});
   // Speeds with no orbit are valued by the documented window statistic (the window's maximum, as
   // DynamicResult reports it); a non-finite result is a NumericalFailure.
   double operator()(const Modification& mod) override;
+  Capabilities capabilities() const override { return {.batch = true, .acrossRanks = true}; }
 
   // The band's results of the last evaluation, in the order of the speeds.
   const std::vector<DynamicResult>& lastResults() const { return last_; }
@@ -48,7 +50,7 @@ class DynamicObjective final : public Objective {
   const MeshTables& tables_;
   double torque_;
   std::vector<double> speeds_;
-  unsigned threads_;
+  Runners runners_;
   DynamicObjectiveOptions options_;
   StaticResult unmodified_;
   std::vector<DynamicResult> last_;

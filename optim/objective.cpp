@@ -112,9 +112,16 @@ std::vector<LoadCase> objectiveCases(const ObjectiveSettings& s, BandAggregate* 
 
 std::unique_ptr<Objective> makeObjective(const ObjectiveSettings& s, const GearSystem& system,
                                          const MeshTables& tables) {
+  return makeObjective(s, system, tables, Runners{});
+}
+
+std::unique_ptr<Objective> makeObjective(const ObjectiveSettings& s, const GearSystem& system,
+                                         const MeshTables& tables, const Runners& runners) {
   // A duty cycle or tolerances: the batch objective (cases × samples on all cores). Otherwise the
   // serial single-point objectives, which give the same values without the batch's threads.
-  if (!s.dutyCycle.empty() || s.tolerances.active()) return std::make_unique<RobustObjective>(s, system, tables);
+  if (!s.dutyCycle.empty() || s.tolerances.active()) {
+    return std::make_unique<RobustObjective>(s, system, tables, runners);
+  }
   switch (s.kind) {
     case ObjectiveKind::StePtp: return std::make_unique<StePtpObjective>(tables, s.torque);
     case ObjectiveKind::SteBand:
@@ -124,7 +131,7 @@ std::unique_ptr<Objective> makeObjective(const ObjectiveSettings& s, const GearS
     case ObjectiveKind::DynamicLoad:
     case ObjectiveKind::DteRms:
     case ObjectiveKind::DynamicLoadRms:
-      return std::make_unique<DynamicObjective>(s.kind, system, tables, s.torque, s.speeds);
+      return std::make_unique<DynamicObjective>(s.kind, system, tables, s.torque, s.speeds, runners);
   }
   throw std::invalid_argument("makeObjective: unknown objective");
 }

@@ -10,18 +10,12 @@
 #include <string_view>
 #include <vector>
 
+#include "models/errors.hpp"
 #include "models/modification.hpp"
 #include "models/static_analysis.hpp"
 #include "optim/tolerance.hpp"
 
 namespace gearopt::optim {
-
-// The physics could not deliver a value (no convergence, NaN): the search stops and reports a
-// numerical failure (CLI exit code 3).
-class NumericalFailure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // docs/contract.md's objective names.
 // dynamic-factor: max dynamic / max static tooth load (the manual's 1/Kv); dynamic-load-factor:
@@ -43,6 +37,17 @@ class Objective {
   virtual ~Objective() = default;
   // The value to minimise, SI. Throws NumericalFailure when the evaluation cannot be trusted.
   virtual double operator()(const Modification& mod) = 0;
+
+  // What an objective can do, declared by it so that callers need not find it out from its type.
+  struct Capabilities {
+    bool batch = false;        // an evaluation is a batch of independent items (threads, runners)
+    bool acrossRanks = false;  // that batch goes through the runners it was given (optim/runners.hpp),
+                               // which may span MPI ranks: every rank must then run the same search
+    bool robust = false;       // over a duty cycle and tolerance samples (RobustObjective)
+    bool threadSafe = false;   // operator() may run on several threads at once (none do: they keep
+                               // scratch buffers and warm starts)
+  };
+  virtual Capabilities capabilities() const { return {}; }
 };
 
 // Peak-to-peak STE at one torque (N·m): the allocation-free static call.
@@ -106,9 +111,13 @@ struct ObjectiveSettings {
 // or the weights do not sum to a positive number; the study reader reports those first.
 std::vector<LoadCase> objectiveCases(const ObjectiveSettings& settings, BandAggregate* aggregate = nullptr);
 
-// The factory the CLI and the benchmarks use; the dynamic objectives are in
+// The factory the computation layer and the benchmarks use; the dynamic objectives are in
 // optim/dynamic_objective.hpp, the duty-cycle and tolerance objectives in
-// optim/robust_objective.hpp. `system` and `tables` must outlive the objective.
+// optim/robust_objective.hpp. `system` and `tables` must outlive the objective; the batch
+// objectives run on `runners` (optim/runners.hpp).
+struct Runners;
+std::unique_ptr<Objective> makeObjective(const ObjectiveSettings& settings, const GearSystem& system,
+                                         const MeshTables& tables, const Runners& runners);
 std::unique_ptr<Objective> makeObjective(const ObjectiveSettings& settings, const GearSystem& system,
                                          const MeshTables& tables);
 

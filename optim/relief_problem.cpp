@@ -126,6 +126,22 @@ std::string_view shapeName(ReliefShape shape) {
   return "linear";
 }
 
+std::string shapesName(const std::array<ReliefShape, 2>& shapes, DesignVariables variables) {
+  if (variables == DesignVariables::PinionOnly) return std::string(shapeName(shapes[0]));
+  if (variables == DesignVariables::GearOnly) return std::string(shapeName(shapes[1]));
+  return std::string(shapeName(shapes[0])) + "/" + std::string(shapeName(shapes[1]));
+}
+
+std::string_view variablesName(DesignVariables variables) {
+  switch (variables) {
+    case DesignVariables::Both: return "both";
+    case DesignVariables::Tied: return "tied";
+    case DesignVariables::PinionOnly: return "pinion";
+    case DesignVariables::GearOnly: return "gear";
+  }
+  return "both";
+}
+
 std::optional<ReliefShape> parseShape(std::string_view text) {
   for (const ReliefShape s : {ReliefShape::Linear, ReliefShape::Parabolic1, ReliefShape::Parabolic2}) {
     if (text == shapeName(s)) return s;

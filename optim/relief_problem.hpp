@@ -103,6 +103,10 @@ class ReliefProblem {
 };
 
 std::string_view shapeName(ReliefShape shape);  // "linear", "parabolic1", "parabolic2"
+// "linear/parabolic1": a run's shapes, the designed gear's alone when only one gear is designed.
+std::string shapesName(const std::array<ReliefShape, 2>& shapes, DesignVariables variables = DesignVariables::Both);
+// "both", "tied", "pinion", "gear": the study's design.variables.
+std::string_view variablesName(DesignVariables variables);
 std::optional<ReliefShape> parseShape(std::string_view text);
 // The model's modification type for a shape (to write the best design as a model).
 ModificationType modificationType(ReliefShape shape);

@@ -36,12 +36,12 @@ ItemValue unpacked(const std::string& bytes) {
 }
 
 // fn(item, workspace) for every item: on this process's threads (one workspace per worker), or
-// across the ranks when a distributor is installed (a workspace per item there; the items are
+// across the ranks when the runners hold a distributor (a workspace per item there; the items are
 // the costly part). Either way the values in item order, each its item's alone.
 template <typename Workspace, typename Fn>
-std::vector<ItemValue> itemValues(std::size_t items, Fn&& fn, unsigned threads) {
-  if (const ItemDistributor& distribute = itemDistributor()) {
-    const std::vector<std::string> bytes = distribute(items, [&](std::size_t i) {
+std::vector<ItemValue> itemValues(std::size_t items, Fn&& fn, const Runners& runners) {
+  if (runners.items) {
+    const std::vector<std::string> bytes = runners.items(items, [&](std::size_t i) {
       Workspace workspace;
       return packed(fn(i, workspace));
     });
@@ -50,7 +50,7 @@ std::vector<ItemValue> itemValues(std::size_t items, Fn&& fn, unsigned threads) 
     for (const std::string& b : bytes) values.push_back(unpacked(b));
     return values;
   }
-  return mapBatch<ItemValue, Workspace>(items, std::forward<Fn>(fn), threads);
+  return mapBatch<ItemValue, Workspace>(items, std::forward<Fn>(fn), runners.threads);
 }
 
 std::string torqueText(double torque) { return std::to_string(torque) + " N·m"; }
@@ -75,14 +75,14 @@ double combineCases(BandAggregate aggregate, const std::vector<double>& weights,
 }
 
 RobustObjective::RobustObjective(const ObjectiveSettings& settings, const GearSystem& system, const MeshTables& tables,
-                                 unsigned threads, DynamicObjectiveOptions options)
+                                 Runners runners, DynamicObjectiveOptions options)
     : kind_(settings.kind),
       system_(system),
       tables_(tables),
       cases_(objectiveCases(settings, &aggregate_)),
       tolerances_(settings.tolerances),
       samples_(toleranceSamples(settings.tolerances)),
-      threads_(threads),
+      runners_(std::move(runners)),
       options_(options) {
   if (tolerances_.fittedCovariance) addFittedCovarianceSamples(samples_, system.modification);
   if (isDynamic(kind_)) {
@@ -140,7 +140,7 @@ std::vector<RobustEvaluation> RobustObjective::evaluateImpl(const std::vector<Mo
           if (!converged) v.failure = "the static solution did not converge at " + torqueText(cases_[c].torque);
           return v;
         },
-        threads_);
+        runners_);
   } else {
     // Stage 1: the static solution, mesh and drive train of every (design, sample, case).
     struct NoWorkspace {};
@@ -160,7 +160,7 @@ std::vector<RobustEvaluation> RobustObjective::evaluateImpl(const std::vector<Mo
           if (options_.maxPeriods > 0) m.drive.maxPeriods = std::min(m.drive.maxPeriods, options_.maxPeriods);
           return m;
         },
-        threads_);
+        runners_.threads);
     // Stage 2: every speed of every model.
     std::vector<std::size_t> first(models + 1, 0);  // items of model i: [first[i], first[i + 1])
     for (std::size_t i = 0; i < models; ++i) first[i + 1] = first[i] + cases_[i % C].speeds.size();
@@ -197,7 +197,7 @@ std::vector<RobustEvaluation> RobustObjective::evaluateImpl(const std::vector<Mo
           v.unsettled = r.settled ? 0 : 1;
           return v;
         },
-        threads_);
+        runners_);
     steadyStates_ += static_cast<long long>(speedItems.size());
     for (std::size_t i = 0; i < models; ++i) {
       const std::size_t c = i % C, d = i / (C * S);

@@ -13,6 +13,7 @@
 
 #include "optim/dynamic_objective.hpp"
 #include "optim/objective.hpp"
+#include "optim/runners.hpp"
 #include "optim/tolerance.hpp"
 
 namespace gearopt::optim {
@@ -43,10 +44,11 @@ struct RobustEvaluation {
 class RobustObjective final : public Objective {
  public:
   // `settings` gives the kind, the duty cycle (objectiveCases) and the tolerances; `system` and
-  // `tables` must outlive the objective. threads = 0: all cores. `options` (dynamic objectives):
-  // the orbit budget per speed and whether operator() warm-starts.
+  // `tables` must outlive the objective. Its items run on runners.items, else on runners.threads
+  // (0: all cores). `options` (dynamic objectives): the orbit budget per speed and whether
+  // operator() warm-starts.
   RobustObjective(const ObjectiveSettings& settings, const GearSystem& system, const MeshTables& tables,
-                  unsigned threads = 0, DynamicObjectiveOptions options = {});
+                  Runners runners = {}, DynamicObjectiveOptions options = {});
 
   // The value to minimise; throws NumericalFailure when the evaluation failed (a non-finite
   // result; an unsettled speed is valued by its window statistics, never a failure). With
@@ -54,6 +56,7 @@ class RobustObjective final : public Objective {
   // the previous call is the same whichever thread solved it, so the thread count does not
   // change the values.
   double operator()(const Modification& mod) override;
+  Capabilities capabilities() const override { return {.batch = true, .acrossRanks = true, .robust = true}; }
 
   // Every design of `designs` in one batch: designs × (1 + samples) × cases (× speeds) items,
   // each from its static state (no warm start: the designs of a batch are independent). A design
@@ -85,7 +88,7 @@ class RobustObjective final : public Objective {
   BandAggregate aggregate_ = BandAggregate::Mean;
   ToleranceSettings tolerances_;
   std::vector<ReliefDeviation> samples_;
-  unsigned threads_;
+  Runners runners_;
   DynamicObjectiveOptions options_;
   // operator()'s warm starts, [(s * C + c)][k] (s = 0 the nominal); empty until the first call.
   std::vector<std::vector<WarmStart>> warm_;

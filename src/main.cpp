@@ -3,19 +3,19 @@
 #include <iostream>
 #include <string>
 
-#include "models/dynamic_analysis.hpp"
 #include "src/cli/app.hpp"
 
 int main(int argc, char** argv) {
-  // GEAROPT_THREADS=N: the threads of speed surveys and dynamic objectives (default all cores).
-  if (const char* threads = std::getenv("GEAROPT_THREADS"); threads && *threads) {
+  // GEAROPT_THREADS=N: the threads of speed surveys and batch objectives (default all cores).
+  unsigned threads = 0;
+  if (const char* value = std::getenv("GEAROPT_THREADS"); value && *value) {
     char* end = nullptr;
-    const long n = std::strtol(threads, &end, 10);
+    const long n = std::strtol(value, &end, 10);
     if (*end != '\0' || n < 1 || n > 1024) {
-      std::cerr << "GEAROPT_THREADS=" << threads << ": not a thread count (expected an integer 1 to 1024)\n";
+      std::cerr << "GEAROPT_THREADS=" << value << ": not a thread count (expected an integer 1 to 1024)\n";
       return 2;
     }
-    gearopt::setDefaultThreadCount(static_cast<unsigned>(n));
+    threads = static_cast<unsigned>(n);
   }
-  return gearopt::cli::run(argc, argv, std::cout, std::cerr);
+  return gearopt::cli::run(argc, argv, std::cout, std::cerr, threads);
 }

@@ -1,30 +1,18 @@
 #include "src/api/gearopt.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <sstream>
-
 #include <yaml-cpp/yaml.h>
 
-#include "models/geometry.hpp"
-#include "optim/objective.hpp"
-#include "optim/profile_fit.hpp"
-#include "src/cli/command_support.hpp"
-#include "src/cli/commands.hpp"
-#include "src/cli/dynamic_commands.hpp"
-#include "src/cli/fit_command.hpp"
-#include "src/cli/interrupt.hpp"
-#include "src/cli/optimise_command.hpp"
-#include "src/cli/report_command.hpp"
-#include "src/cli/result_checks.hpp"
-#include "src/io/input_error.hpp"
+#include "src/analysis/comparison.hpp"
+#include "src/analysis/dynamic.hpp"
+#include "src/analysis/fit_profile.hpp"
+#include "src/analysis/optimise.hpp"
+#include "src/analysis/static.hpp"
 #include "src/io/model_loader.hpp"
-#include "src/io/numbers.hpp"
 #include "src/io/overrides.hpp"
 #include "src/io/system_builder.hpp"
-#include "src/io/units.hpp"
 #include "src/io/yaml_reader.hpp"
 #include "src/io/yaml_writer.hpp"
+#include "src/report/build_info.hpp"
 #include "src/report/dynamic_report.hpp"
 #include "src/report/harris_report.hpp"
 #include "src/report/model_json.hpp"
@@ -41,32 +29,25 @@ struct Model::Impl {
   std::string fileName;  // what the documents' "model" key holds: the file's name, or the source
 };
 
+// The facade's access to a model's parts.
+struct ModelAccess {
+  static Model make(io::LoadedModel loaded, std::string source, std::string fileName) {
+    auto impl = std::make_shared<Model::Impl>();
+    impl->loaded = std::move(loaded);
+    impl->source = std::move(source);
+    impl->fileName = std::move(fileName);
+    return Model(std::move(impl));
+  }
+  static const io::LoadedModel& loaded(const Model& model) { return model.impl_->loaded; }
+  static const std::string& fileName(const Model& model) { return model.impl_->fileName; }
+};
+
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
-std::string joined(const std::vector<std::string>& messages) {
-  std::string text;
-  for (const auto& m : messages) text += (text.empty() ? "" : "\n") + m;
-  return text;
-}
-
-// The one place where the application's failures become the API's.
-template <typename F>
-auto translated(F&& compute) -> decltype(compute()) {
-  try {
-    return compute();
-  } catch (const ::gearopt::InputError& error) {
-    throw InputError(error.messages());
-  } catch (const report::OutputError& error) {
-    throw OutputError(error.what());
-  } catch (const cli::NumericalFailure& error) {
-    throw NumericalFailure(error.what());
-  } catch (const optim::NumericalFailure& error) {
-    throw NumericalFailure(error.what());
-  }
-}
+const io::LoadedModel& loadedOf(const Model& model) { return ModelAccess::loaded(model); }
+const std::string& fileNameOf(const Model& model) { return ModelAccess::fileName(model); }
 
 // A tree of keys and values as YAML text (block style: one key per line). Numbers keep their
 // shortest exact text, so the YAML reader parses back the same doubles.
@@ -100,246 +81,185 @@ std::string yamlText(const nlohmann::json& tree) {
 
 Model makeModel(io::ModelTree tree, const std::string& source, const LoadOptions& options) {
   if (options.mod) {
-    throw ::gearopt::InputError("mod = " + options.mod->string() +
-                                ": a .MOD profile file goes with a model file (expected the points in the model, "
-                                "modification.pinion.points and .gear.points, or loadModel with a file)");
+    throw InputError("mod = " + options.mod->string() +
+                     ": a .MOD profile file goes with a model file (expected the points in the model, "
+                     "modification.pinion.points and .gear.points, or loadModel with a file)");
   }
   io::applyOverrides(tree, options.set);
   GearSystem system = io::buildGearSystem(tree);
-  auto impl = std::make_shared<Model::Impl>();
-  impl->loaded = io::LoadedModel{std::move(tree), std::move(system)};
-  impl->source = source;
-  impl->fileName = source;
-  return Model(std::move(impl));
+  return ModelAccess::make(io::LoadedModel{std::move(tree), std::move(system)}, source, source);
 }
 
-const io::LoadedModel& loadedOf(const Model& model) { return model.impl().loaded; }
-
-// The API's argument names in the messages of the shared computations.
-const cli::ArgumentNames kArgumentNames{"rpm", "torque", "from_rpm", "to_rpm", "step", "strict"};
-
-study::Study loadStudySource(const StudySource& source, const study::StudyOverrides& overrides) {
+study::Study loadStudySource(const StudySource& source, const StudyOptions& options) {
+  const study::StudyOverrides overrides{options.algorithm, options.objective, options.maxEvaluations, options.seed};
   if (source.file) return study::loadStudy(*source.file, overrides);
   // A tree has no folder: its model path is relative to the working directory.
   return study::loadStudyText(yamlText(source.tree), source.source, fs::path(), "study", false, overrides);
 }
 
-study::StudyOverrides overridesOf(const StudyOptions& options) {
-  return {options.algorithm, options.objective, options.maxEvaluations, options.seed};
+StudyOutputs outputsOf(analysis::Outputs outputs) {
+  StudyOutputs study;
+  study.interrupted = outputs.interrupted;
+  study.document = std::move(outputs.document);
+  for (auto& file : outputs.files) study.files.emplace_back(std::move(file.path), std::move(file.content));
+  return study;
 }
 
-StudyOutputs outputsOf(cli::CommandOutput output) {
-  StudyOutputs outputs;
-  outputs.interrupted = output.exitCode == cli::kInterrupted;
-  outputs.document = std::move(output.json);
-  for (auto& file : output.files) outputs.files.emplace_back(std::move(file.path), std::move(file.content));
-  return outputs;
+analysis::Destination destinationOf(const std::optional<fs::path>& out) {
+  analysis::Destination d;
+  if (out) d.folder = *out;
+  return d;
 }
+
+analysis::ProgressFn progressOf(const Progress& progress) {
+  if (!progress) return {};
+  return [progress](const analysis::Progress& p) { progress(p.stage, p.done, p.total); };
+}
+
+const analysis::ArgumentNames kNames = analysis::ArgumentNames::functions();
 
 }  // namespace
 
-InputError::InputError(std::vector<std::string> messages) : Error(joined(messages)), messages_(std::move(messages)) {}
+// ---- Version ------------------------------------------------------------------------------------
+
+std::string versionText() { return report::versionText(); }
+
+Document buildInfo() {
+  Document info;
+  report::addBuildInfo(info);
+  return info;
+}
 
 // ---- Models -------------------------------------------------------------------------------------
-
-Model::Model(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
 
 const GearSystem& Model::system() const { return impl_->loaded.system; }
 
 const std::string& Model::source() const { return impl_->source; }
 
-std::string Model::yaml() const {
-  return translated([&] { return io::writeYamlModel(impl_->loaded.tree, "Model " + impl_->fileName); });
-}
+std::string Model::yaml() const { return io::writeYamlModel(impl_->loaded.tree, "Model " + impl_->fileName); }
 
-Document Model::json() const {
-  return translated([&] { return report::systemJson(impl_->loaded.system); });
-}
+Document Model::json() const { return report::systemJson(impl_->loaded.system); }
 
 Model loadModel(const fs::path& file, const LoadOptions& options) {
-  return translated([&] {
-    io::LoadOptions load;
-    load.overrides = options.set;
-    load.modFile = options.mod;
-    auto impl = std::make_shared<Model::Impl>();
-    impl->loaded = io::loadModel(file, load);
-    impl->source = file.string();
-    impl->fileName = file.filename().string();
-    return Model(std::move(impl));
-  });
+  io::LoadOptions load;
+  load.overrides = options.set;
+  load.modFile = options.mod;
+  return ModelAccess::make(io::loadModel(file, load), file.string(), file.filename().string());
 }
 
 Model loadModelYaml(std::string_view yaml, const std::string& source, const LoadOptions& options) {
-  return translated([&] { return makeModel(io::parseYamlModel(yaml, source), source, options); });
+  return makeModel(io::parseYamlModel(yaml, source), source, options);
 }
 
 Model loadModelTree(const nlohmann::json& tree, const std::string& source, const LoadOptions& options) {
-  return translated([&] {
-    io::ModelTree parsed = io::parseYamlModel(yamlText(tree), source);
-    parsed.forgetLines();
-    return makeModel(std::move(parsed), source, options);
-  });
+  io::ModelTree parsed = io::parseYamlModel(yamlText(tree), source);
+  parsed.forgetLines();
+  return makeModel(std::move(parsed), source, options);
 }
 
-// ---- Analyses -----------------------------------------------------------------------------------
+// ---- Analyses: the command line's computations, with the functions' argument names -----------
 
 StaticRun runStatic(const Model& model, std::optional<double> torque) {
-  return translated([&] {
-    // The command line's computation, with the facade's argument name in its messages.
-    cli::StaticComputation c = cli::computeStatic(loadedOf(model), torque, "torque");
-    return StaticRun{c.torque, std::move(c.tables), std::move(c.modification), std::move(c.result),
-                     std::move(c.naturalFrequencies)};
-  });
+  return analysis::runStatic(loadedOf(model), {torque, std::nullopt, 0, kNames});
 }
 
-Document staticSamples(const Model& model, const StaticRun& run, int samples) {
-  return translated([&] {
-    const io::LoadedModel& loaded = loadedOf(model);
-    cli::samplesOption(samples, loaded.system, "samples");
-    return Document(study::steSpreadJson(cli::staticSpread(loaded, run.tables, run.modification, run.torque, samples)));
-  });
+Document staticSamples(const Model& model, const StaticRun& run, int samples, unsigned threads) {
+  return study::steSpreadJson(analysis::staticSpread(loadedOf(model), run, samples, kNames.samples, threads));
 }
 
 Document staticDocument(const Model& model, const StaticRun& run) {
-  return translated([&] {
-    // The document does not use the hobbed comparison teeth (geometry.csv and the chart do).
-    const std::vector<ToothGeometry> noHobReference;
-    const report::StaticReport r{model.impl().fileName, model.system(), run.tables, run.modification, run.result,
-                                 run.naturalFrequencies, noHobReference};
-    return report::staticJson(r);
-  });
+  // The document does not use the hobbed comparison teeth (geometry.csv and the chart do).
+  const std::vector<ToothGeometry> noHobReference;
+  return report::staticJson({fileNameOf(model), model.system(), run.tables, run.modification, run.result,
+                             run.naturalFrequencies, noHobReference});
 }
 
 HarrisRun runHarris(const Model& model, const std::vector<double>& torques, StopFlag stop) {
-  return translated([&] {
-    cli::HarrisComputation c = cli::computeHarris(loadedOf(model), torques, "torques", stop);
-    return HarrisRun{std::move(c.torques), std::move(c.results), c.interrupted};
-  });
+  return analysis::runHarris(loadedOf(model), {torques, 0, kNames}, {}, stop);
 }
 
 Document harrisDocument(const Model& model, const HarrisRun& run) {
-  return translated([&] {
-    Document json = report::harrisJson(report::HarrisReport{model.impl().fileName, model.system(), run.results});
-    json["interrupted"] = run.interrupted;
-    return json;
-  });
+  Document json = report::harrisJson({fileNameOf(model), model.system(), run.results});
+  json["interrupted"] = run.interrupted;
+  return json;
 }
 
 DynamicRun runDynamic(const Model& model, std::optional<double> rpm, std::optional<double> torque,
                       const DynamicSettings& settings) {
-  return translated([&] {
-    cli::DynamicComputation c =
-        cli::computeDynamic(loadedOf(model), {rpm, torque, settings.strict}, kArgumentNames);
-    return DynamicRun{c.torque, std::move(c.result), std::move(c.workspace.drive)};
-  });
+  return analysis::runDynamic(loadedOf(model), {rpm, torque, settings.strict, 0, kNames});
 }
 
 Document dynamicDocument(const Model& model, const DynamicRun& run) {
-  return translated([&] {
-    return report::dynamicJson(
-        report::DynamicReport{model.impl().fileName, model.system(), run.torque, run.result, run.drive});
-  });
+  return report::dynamicJson({fileNameOf(model), model.system(), run.torque, run.result, run.drive});
 }
 
 SweepRun runSweep(const Model& model, const SweepRange& range, std::optional<double> torque,
                   const SweepProgress& progress, StopFlag stop, const SweepSettings& settings) {
-  return translated([&] {
-    cli::SweepComputation c = cli::computeSweep(
-        loadedOf(model), {range.from, range.to, range.step, torque, settings.strict, settings.refine}, progress, stop,
-        kArgumentNames);
-    SweepRun run;
-    run.torque = c.torque;
-    run.rpms = std::move(c.rpms);
-    run.results = std::move(c.results);
-    run.interrupted = c.interrupted;
-    run.drive = std::move(c.workspace.drive);
-    run.naturalFrequencies = run.drive.naturalFrequencies;
-    run.resonanceSpeeds = resonanceSpeeds(c.workspace.tables.geometry, run.naturalFrequencies);
-    run.tables = std::move(c.workspace.tables);
-    run.modification = std::move(c.workspace.modification);
-    return run;
-  });
+  analysis::SweepRequest request;
+  request.from = range.from;
+  request.to = range.to;
+  request.step = range.step;
+  request.torque = torque;
+  request.strict = settings.strict;
+  request.refine = settings.refine;
+  request.threads = settings.threads;
+  request.names = kNames;
+  const analysis::ProgressFn speeds =
+      progress ? analysis::ProgressFn([&progress](const analysis::Progress& p) { progress(p.done, p.total); })
+               : analysis::ProgressFn{};
+  return analysis::runSweep(loadedOf(model), request, speeds, stop);
 }
 
-Document sweepSamples(const Model& model, const SweepRun& run, int samples) {
-  return translated([&] {
-    const io::LoadedModel& loaded = loadedOf(model);
-    cli::samplesOption(samples, loaded.system, "samples");
-    return Document(study::dynamicSpreadJson(
-        cli::sweepSpread(loaded, run.tables, run.modification, run.torque, run.rpms, samples), run.rpms));
-  });
+Document sweepSamples(const Model& model, const SweepRun& run, int samples, unsigned threads) {
+  return study::dynamicSpreadJson(analysis::sweepSpread(loadedOf(model), run, samples, kNames.samples, threads),
+                                  run.rpms);
 }
 
 Document sweepDocument(const Model& model, const SweepRun& run) {
-  return translated([&] {
-    if (run.results.empty()) return Document();
-    Document json = report::sweepJson(
-        report::SweepReport{model.impl().fileName, model.system(), run.torque, run.results, run.drive});
-    json["interrupted"] = run.interrupted;
-    return json;
-  });
+  if (run.results.empty()) return Document();
+  Document json = report::sweepJson({fileNameOf(model), model.system(), run.torque, run.results, run.drive});
+  json["interrupted"] = run.interrupted;
+  return json;
 }
 
 // ---- Studies ------------------------------------------------------------------------------------
 
 StudyOutputs optimise(const StudySource& source, const StudyOptions& options, const std::optional<fs::path>& out,
-                      StopFlag stop) {
-  return translated([&] {
-    const auto start = Clock::now();
-    study::Study s = loadStudySource(source, overridesOf(options));
-    cli::OptimiseOptions o;
-    o.quiet = true;
-    if (out) o.out = out->string();
-    std::ostringstream progress;  // quiet: nothing is shown
-    return outputsOf(cli::computeOptimise(std::move(s), o, start, progress, stop));
-  });
+                      StopFlag stop, const Progress& progress) {
+  const analysis::Destination destination = destinationOf(out);
+  return outputsOf(analysis::optimiseStudy({loadStudySource(source, options), options.threads}, destination,
+                                           progressOf(progress), stop));
 }
 
 StudyOutputs report(const StudySource& source, const StudyOptions& options, const std::optional<fs::path>& out,
-                    StopFlag stop) {
-  return translated([&] {
-    const auto start = Clock::now();
-    if (options.algorithm || options.objective) {
-      throw ::gearopt::InputError(std::string(options.algorithm ? "algorithm" : "objective") +
-                                  ": not an option of the report (expected max_evaluations or seed; the report's "
-                                  "searches are the study's search and dynamic_search)");
-    }
-    study::Study s = loadStudySource(source, overridesOf(options));
-    cli::ReportOptions o;
-    o.quiet = true;
-    if (out) o.out = out->string();
-    std::ostringstream progress;
-    return outputsOf(cli::computeReport(std::move(s), o, start, progress, stop));
-  });
+                    StopFlag stop, const Progress& progress) {
+  const analysis::Destination destination = destinationOf(out);
+  if (options.algorithm || options.objective) {
+    throw InputError(std::string(options.algorithm ? "algorithm" : "objective") +
+                     ": not an option of the report (expected max_evaluations or seed; the report's searches are the "
+                     "study's search and dynamic_search)");
+  }
+  return outputsOf(analysis::comparisonOutputs(
+      analysis::compareDesigns({loadStudySource(source, options), options.threads}, progressOf(progress), stop),
+      destination));
 }
 
 StudyOutputs fitProfile(const fs::path& chart, const FitOptions& options, const std::optional<fs::path>& out) {
-  return translated([&] {
-    const auto start = Clock::now();
-    if (!optim::parseFitShape(options.shape)) {
-      throw ::gearopt::InputError("shape = " + options.shape + ": unknown shape (expected tip-root, spline or auto)");
-    }
-    if (!optim::parseRobustLoss(options.loss)) {
-      throw ::gearopt::InputError("loss = " + options.loss + ": unknown loss (expected cauchy, huber or none)");
-    }
-    cli::FitProfileOptions o;
-    o.chart = chart.string();
-    o.shape = options.shape;
-    o.loss = options.loss;
-    o.lossScale = options.lossScale;
-    if (options.writeModel) o.writeModel = options.writeModel->string();
-    if (out) o.out = out->string();
-    o.quiet = true;
-    return outputsOf(cli::computeFitProfile(o, start));
-  });
+  const analysis::Destination destination = destinationOf(out);
+  analysis::FitRequest request;
+  request.chart = chart;
+  request.shape = options.shape;
+  request.loss = options.loss;
+  request.lossScale = options.lossScale;
+  if (options.writeModel) request.writeModel = options.writeModel->string();
+  request.names = kNames;
+  return outputsOf(analysis::fitOutputs(analysis::fitProfile(request, destination), destination));
 }
 
 void writeOutputs(const StudyOutputs& outputs) {
-  translated([&] {
-    std::vector<report::OutputFile> files;
-    for (const auto& [path, content] : outputs.files) files.push_back({path, content});
-    report::writeFiles(files);
-  });
+  std::vector<report::OutputFile> files;
+  for (const auto& [path, content] : outputs.files) files.push_back({path, content});
+  report::writeFiles(files);
 }
 
 }  // namespace gearopt::api

@@ -1,7 +1,8 @@
 // GearOpt's C++ API: what a program needs to load a model, run the analyses and studies of the
-// command line, and get their results, as result structs (models/, optim/) or as the JSON
-// documents the command line writes (the same builders, the same keys, SI units). The Python
-// module (src/python/) is a thin layer over these functions.
+// command line, and get their results, as result structs (models/, src/analysis/results.hpp) or
+// as the JSON documents the command line writes (the same builders, the same keys, SI units). A
+// thin face over the computation layer (src/analysis), as the command line is; the Python module
+// (src/python/) is a thin layer over these functions.
 //
 // Installed as <gearopt/gearopt.hpp> (find_package(gearopt) → gearopt::gearopt). Values passed in
 // follow the command line: torques in the model's units (lb·in for english models, N·m for si and
@@ -14,16 +15,15 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "models/dynamic_analysis.hpp"
+#include "models/errors.hpp"
 #include "models/gear_system.hpp"
-#include "models/static_analysis.hpp"
+#include "src/analysis/results.hpp"
 
 namespace gearopt::api {
 
@@ -31,36 +31,18 @@ namespace gearopt::api {
 using Document = nlohmann::ordered_json;
 
 // ---- Failures ---------------------------------------------------------------------------------
+// GearOpt's own failure types (models/errors.hpp), the same that every layer throws.
 
-class Error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
+using Error = gearopt::Error;
 // Bad input (the command line's exit code 2): every problem found, each
 // `FILE:LINE: FIELD = VALUE: what is wrong (expected …)`; a model given as text or a tree names
 // its source instead of a file (`<dict>: pinion.teeth = 28.5: …`). what() joins them by newlines.
-class InputError : public Error {
- public:
-  explicit InputError(std::vector<std::string> messages);
-  const std::vector<std::string>& messages() const { return messages_; }
-
- private:
-  std::vector<std::string> messages_;
-};
-
+using InputError = gearopt::InputError;
 // A result the physics could not deliver (exit code 3): a static solution that did not converge,
 // a dynamic one without a steady state, NaN or infinity.
-class NumericalFailure : public Error {
- public:
-  using Error::Error;
-};
-
+using NumericalFailure = gearopt::NumericalFailure;
 // A file or folder that could not be written (exit code 2).
-class OutputError : public Error {
- public:
-  using Error::Error;
-};
+using OutputError = gearopt::OutputError;
 
 // ---- Version ----------------------------------------------------------------------------------
 
@@ -82,9 +64,6 @@ struct LoadOptions {
 // A loaded, validated model: a value, cheap to copy (the data are shared and immutable).
 class Model {
  public:
-  struct Impl;
-  explicit Model(std::shared_ptr<const Impl> impl);
-
   const GearSystem& system() const;  // SI
   // The file as named, or the source name of a text or tree model ("<dict>").
   const std::string& source() const;
@@ -93,10 +72,11 @@ class Model {
   // The validated model in SI units, as `gearopt convert --json` writes it.
   Document json() const;
 
-  const Impl& impl() const { return *impl_; }
-
  private:
+  struct Impl;  // the model as read (src/io), known to the facade's own source only
+  explicit Model(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
   std::shared_ptr<const Impl> impl_;
+  friend struct ModelAccess;
 };
 
 // A DANST-PC input file or a YAML model, as the command line reads MODEL.
@@ -116,29 +96,28 @@ Model loadModelTree(const nlohmann::json& tree, const std::string& source = "<di
 using StopFlag = const std::atomic<bool>*;
 // Called after each speed of a sweep, from its worker threads (serialised).
 using SweepProgress = std::function<void(int done, int total)>;
+// Called as a study advances (from its worker threads, serialised): the stage ("static search",
+// "dynamic search", …; empty for optimise's one search), what is done (evaluations, speeds) and of
+// how many (0: open-ended).
+using Progress = std::function<void(const std::string& stage, int done, int total)>;
 
-struct StaticRun {
-  double torque = 0.0;  // N·m
-  MeshTables tables;
-  Modification modification;  // resolved at the torque
-  StaticResult result;
-  std::vector<double> naturalFrequencies;  // Hz, with the mean mesh stiffness
-};
+// The results of the analyses of one model are the computation layer's (src/analysis/results.hpp):
+// StaticRun {torque, tables, modification, result, naturalFrequencies}, HarrisRun {torques,
+// results, interrupted}, DynamicRun {torque, result, drive, tables}, SweepRun {torque, rpms,
+// results, interrupted, drive, naturalFrequencies, resonanceSpeeds, tables, modification}.
+using StaticRun = analysis::StaticRun;
+using HarrisRun = analysis::HarrisRun;
+using DynamicRun = analysis::DynamicRun;
+using SweepRun = analysis::SweepRun;
 
 // `gearopt static MODEL [--torque T]`: torque in the model's units, default operating.torque.
 StaticRun runStatic(const Model& model, std::optional<double> torque = {});
 // `static --samples N`: the document's "samples" section, the PTP STE at the run's torque over N
 // draws of the model's fitted covariance (InputError when the model has none, or N is outside
 // 1–100000).
-Document staticSamples(const Model& model, const StaticRun& run, int samples);
+Document staticSamples(const Model& model, const StaticRun& run, int samples, unsigned threads = 0);
 // Its JSON document (CONTRACT.md `static` and the README's additions); no "run" section.
 Document staticDocument(const Model& model, const StaticRun& run);
-
-struct HarrisRun {
-  std::vector<double> torques;  // N·m, in the order asked
-  std::vector<StaticResult> results;  // the completed prefix of torques (all of them unless interrupted)
-  bool interrupted = false;
-};
 
 // `gearopt harris MODEL --torques T1,T2,…` (model units). `stop` ends it between torques with the
 // completed ones, as SIGINT/SIGTERM does on the command line.
@@ -153,14 +132,8 @@ struct DynamicSettings {
   bool strict = false;
 };
 
-struct DynamicRun {
-  double torque = 0.0;  // N·m
-  DynamicResult result;
-  DriveTrain drive;     // the drive train at the run's torque: natural frequencies, modes
-};
-
 // `gearopt dynamic MODEL [--rpm R] [--torque T] [--strict]`: defaults operating.rpm_start and
-// .torque. The same computation as the command line's (cli::computeDynamic).
+// .torque. The same computation as the command line's (analysis::runDynamic).
 DynamicRun runDynamic(const Model& model, std::optional<double> rpm = {}, std::optional<double> torque = {},
                       const DynamicSettings& settings = {});
 Document dynamicDocument(const Model& model, const DynamicRun& run);
@@ -170,26 +143,13 @@ struct SweepRange {
 };
 
 struct SweepSettings {
-  bool strict = false;  // --strict: any speed with no orbit is a NumericalFailure
-  bool refine = true;   // false = --no-refine: no speeds added around resonances and sharp peaks
-};
-
-struct SweepRun {
-  double torque = 0.0;       // N·m
-  std::vector<double> rpms;  // the speeds asked
-  // Ascending speed, the speeds refinement added marked `refined`; the completed speeds when
-  // interrupted (a prefix of rpms when it came during the survey itself).
-  std::vector<DynamicResult> results;
-  bool interrupted = false;
-  DriveTrain drive;                        // natural frequencies, modes
-  std::vector<double> naturalFrequencies;  // Hz (drive.naturalFrequencies)
-  std::vector<double> resonanceSpeeds;     // rpm, mesh frequency = each natural frequency
-  MeshTables tables;                       // the model's, for sweepSamples
-  Modification modification;               // the model's relief at the torque
+  bool strict = false;   // --strict: any speed with no orbit is a NumericalFailure
+  bool refine = true;    // false = --no-refine: no speeds added around resonances and sharp peaks
+  unsigned threads = 0;  // --threads N; 0 = all CPUs (results do not depend on it)
 };
 
 // `gearopt sweep MODEL [--from R1 --to R2 --step S] [--torque T] [--strict] [--no-refine]`,
-// speeds in parallel, the same computation as the command line's (cli::computeSweep). A speed
+// speeds in parallel, the same computation as the command line's (analysis::runSweep). A speed
 // whose result is not finite (or, strict, has no orbit) is a NumericalFailure naming every such
 // speed, as on the command line.
 SweepRun runSweep(const Model& model, const SweepRange& range = {}, std::optional<double> torque = {},
@@ -198,7 +158,7 @@ SweepRun runSweep(const Model& model, const SweepRange& range = {}, std::optiona
 Document sweepDocument(const Model& model, const SweepRun& run);
 // `sweep --samples N`: the document's "samples" section, the dynamic factor at each asked speed
 // over N draws of the model's fitted covariance (as staticSamples).
-Document sweepSamples(const Model& model, const SweepRun& run, int samples);
+Document sweepSamples(const Model& model, const SweepRun& run, int samples, unsigned threads = 0);
 
 // ---- Studies ----------------------------------------------------------------------------------
 
@@ -208,6 +168,7 @@ struct StudyOptions {
   std::optional<std::string> objective;
   std::optional<int> maxEvaluations;
   std::optional<long long> seed;
+  unsigned threads = 0;  // --threads N; 0 = all CPUs (results do not depend on it)
 };
 
 // A study (configs/studies/*.yaml), by file or as a tree of its keys; a tree's `model` path is
@@ -228,11 +189,13 @@ struct StudyOutputs {
 
 // `gearopt optimise STUDY`: the tip-relief search; its document is the command's JSON.
 StudyOutputs optimise(const StudySource& study, const StudyOptions& options = {},
-                      const std::optional<std::filesystem::path>& out = {}, StopFlag stop = nullptr);
+                      const std::optional<std::filesystem::path>& out = {}, StopFlag stop = nullptr,
+                      const Progress& progress = {});
 
 // `gearopt report STUDY`: the unmodified gears, the static and the dynamic optimum compared.
 StudyOutputs report(const StudySource& study, const StudyOptions& options = {},
-                    const std::optional<std::filesystem::path>& out = {}, StopFlag stop = nullptr);
+                    const std::optional<std::filesystem::path>& out = {}, StopFlag stop = nullptr,
+                    const Progress& progress = {});
 
 struct FitOptions {
   std::string shape = "tip-root";   // tip-root, spline or auto

@@ -2,19 +2,12 @@
 #pragma once
 
 #include <iosfwd>
-#include <optional>
-
-namespace CLI {
-class App;
-}
 
 namespace gearopt::cli {
 
-// --threads N (1 to 1024) of the commands that solve speeds in parallel (sweep, optimise, report).
-void addThreadsOption(CLI::App* command, std::optional<unsigned>& threads);
-
 // Parses the arguments and runs the chosen subcommand; returns the exit code (docs/contract.md:
-// 0 ok, 2 bad input or usage, 3 numerical failure).
-int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+// 0 ok, 2 bad input or usage, 3 numerical failure, 130/143 interrupted). `threads`: the default
+// thread count (GEAROPT_THREADS; 0 = all CPUs).
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err, unsigned threads = 0);
 
 }  // namespace gearopt::cli

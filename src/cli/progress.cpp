@@ -9,8 +9,22 @@ namespace gearopt::cli {
 
 bool progressWanted(bool quiet) { return !quiet && ::isatty(STDERR_FILENO) == 1; }
 
+void ProgressLine::show(const analysis::Progress& p) {
+  if (!enabled_) return;
+  if (p.total > 0) {
+    show(bar(p.stage, p.done, p.total, p.unit), p.milestone || p.done == p.total);
+  } else if (p.done > 0) {
+    show((p.stage.empty() ? "" : p.stage + ": ") + std::to_string(p.done) + " " + p.unit +
+             (p.best.empty() ? "" : ", " + p.best),
+         p.milestone);
+  } else {
+    show(p.stage, p.milestone);
+  }
+}
+
 void ProgressLine::show(const std::string& text, bool force) {
   if (!enabled_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   if (!force && shown_ && now - last_ < std::chrono::milliseconds(200)) return;
   last_ = now;
@@ -24,6 +38,7 @@ void ProgressLine::show(const std::string& text, bool force) {
 }
 
 void ProgressLine::clear() {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (!shown_) return;
   err_ << "\r" << std::string(width_ + 2, ' ') << "\r" << std::flush;
   shown_ = false;

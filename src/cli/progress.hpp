@@ -1,11 +1,14 @@
-// Progress on standard error for a person watching a terminal (sweep, optimise, report): one
-// status line, redrawn in place at most every 200 ms (or when forced), cleared when done. Never
-// drawn into pipes or files, nor with --quiet.
+// Progress on standard error for a person watching a terminal: one status line, redrawn in place
+// at most every 200 ms (or at once for a new stage), cleared when done. Never drawn into pipes or
+// files, nor with --quiet.
 #pragma once
 
 #include <chrono>
 #include <iosfwd>
+#include <mutex>
 #include <string>
+
+#include "src/analysis/analysis.hpp"
 
 namespace gearopt::cli {
 
@@ -17,7 +20,10 @@ class ProgressLine {
   ProgressLine& operator=(const ProgressLine&) = delete;
   ~ProgressLine() { clear(); }
 
-  // Not thread-safe: callers from worker threads serialise (the survey's progress callback is).
+  bool enabled() const { return enabled_; }
+  // A computation's progress: "stage [#####.....] done/total unit" when the total is known, else
+  // "stage: done unit, best" (or the stage alone).
+  void show(const analysis::Progress& progress);
   void show(const std::string& text, bool force = false);
   void clear();
 
@@ -27,6 +33,7 @@ class ProgressLine {
  private:
   std::ostream& err_;
   bool enabled_;
+  std::mutex mutex_;
   bool shown_ = false;
   std::size_t width_ = 0;
   std::chrono::steady_clock::time_point last_{};

@@ -8,40 +8,17 @@
 
 #include "src/io/csv_records.hpp"
 #include "src/io/digitised_profile.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/model_tree.hpp"
 #include "src/io/numbers.hpp"
+#include "src/io/problem_list.hpp"
 #include "src/io/schema.hpp"
 #include "src/io/units.hpp"
 
 namespace gearopt::io {
 
 namespace {
-
-struct Message {
-  int line;
-  std::string text;
-};
-
-class Problems {
- public:
-  explicit Problems(std::string file) : file_(std::move(file)) {}
-  void add(int line, std::string text) { list_.push_back({line, std::move(text)}); }
-  void add(Problem p) { list_.push_back({p.origin.line, p.text}); }
-  bool empty() const { return list_.empty(); }
-  // All of them, in line order.
-  [[noreturn]] void raise() {
-    std::stable_sort(list_.begin(), list_.end(), [](const Message& a, const Message& b) { return a.line < b.line; });
-    std::vector<std::string> messages;
-    for (const auto& m : list_) messages.push_back(file_ + (m.line > 0 ? ":" + std::to_string(m.line) : "") + ": " + m.text);
-    throw InputError(messages);
-  }
-
- private:
-  std::string file_;
-  std::vector<Message> list_;
-};
 
 std::string lower(std::string text) {
   for (auto& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -100,7 +77,7 @@ std::optional<int> gearIndex(std::string_view name) {
 
 // ---- .MOD -------------------------------------------------------------------------------------
 
-void checkModOptions(Problems& problems, const ChartReadOptions& options) {
+void checkModOptions(ProblemList& problems, const ChartReadOptions& options) {
   if (options.x || options.y || options.gear || options.delimiter) {
     const std::string given = options.x ? "--x" : options.y ? "--y" : options.gear ? "--gear" : "--delimiter";
     problems.add(1, problemText(given, "(given)", "a .MOD chart has both gears in roll angle and inches",
@@ -119,9 +96,9 @@ ProfileChart readMod(const std::filesystem::path& file, const ChartReadOptions& 
   ModelTree tree;
   tree.source = chart.file;
   const DigitisedProfileHeader header = readDigitisedProfile(text, chart.file, {true, true}, tree);
-  Problems problems(chart.file);
+  ProblemList problems(chart.file);
   checkModOptions(problems, options);
-  for (const auto& p : tree.problems) problems.add(p);
+  for (const auto& p : tree.problems) problems.add(p.origin.line, p.text);
   // The file's sign line has already turned its deviations to removed-positive; --sign without
   // one does it here.
   double signFactor = 1.0;
@@ -584,7 +561,7 @@ class CsvChartReader {
   }
 
   const ChartReadOptions& options_;
-  Problems problems_;
+  ProblemList problems_;
   ProfileChart chart_;
   bool decimalComma_ = false;
   std::optional<double> scaleAll_;
@@ -609,7 +586,6 @@ struct Converted {
 
 // x in `axis`'s unit to the gear's roll angle, deg.
 Converted toRollDeg(ChartAxis axis, double x, double baseRadius) {
-  constexpr double kDegPerRad = 57.295779513082320876798;
   if (axis == ChartAxis::RollAngleDeg) return {x, ""};
   const double metres = x * axisInfo(axis).metres;
   double roll = 0.0;
@@ -655,7 +631,7 @@ ProfileChart readProfileChart(const std::filesystem::path& file, const ChartRead
 }
 
 void resolveProfileChart(ProfileChart& chart, const ChartResolveOptions& options) {
-  Problems problems(chart.file);
+  ProblemList problems(chart.file);
   const auto needsRadius = [&](ChartAxis axis, int line, const std::string& field) {
     if (!axisNeedsBaseRadius(axis) || options.baseRadius) return false;
     problems.add(line, problemText(field, std::string(chartAxisName(axis)),

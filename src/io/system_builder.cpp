@@ -5,10 +5,11 @@
 #include <optional>
 
 #include "src/io/fitted_covariance.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_messages.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/plausibility.hpp"
+#include "src/io/problem_list.hpp"
 #include "src/io/schema.hpp"
 #include "src/io/speed_range.hpp"
 #include "src/io/units.hpp"
@@ -319,12 +320,10 @@ void readSolution(Checker& c, GearSystem& s) {
 }
 
 ModificationType modificationType(const std::string& name) {
-  if (name == "conventional") return ModificationType::Conventional;
-  if (name == "linear") return ModificationType::Linear;
-  if (name == "parabolic1") return ModificationType::Parabolic1;
-  if (name == "parabolic2") return ModificationType::Parabolic2;
-  if (name == "digitised") return ModificationType::Digitised;
-  if (name == "fitted") return ModificationType::Fitted;
+  for (const ModificationType type : {ModificationType::Conventional, ModificationType::Linear, ModificationType::Parabolic1,
+                                      ModificationType::Parabolic2, ModificationType::Digitised, ModificationType::Fitted}) {
+    if (name == modificationTypeName(type)) return type;
+  }
   return ModificationType::None;
 }
 
@@ -408,22 +407,9 @@ void readPlots(Checker& c, GearSystem& s) {
 // Messages grouped by file in order of first appearance (model, then .MOD), then by line; the
 // command line's last.
 std::vector<std::string> orderedMessages(std::vector<Problem> problems) {
-  std::vector<std::string> files;
-  for (const auto& p : problems) {
-    if (p.origin.option.empty() && std::find(files.begin(), files.end(), p.origin.file) == files.end()) {
-      files.push_back(p.origin.file);
-    }
-  }
-  const auto rank = [&](const Problem& p) {
-    if (!p.origin.option.empty()) return std::make_pair(files.size(), 0);
-    const auto file = static_cast<std::size_t>(std::find(files.begin(), files.end(), p.origin.file) - files.begin());
-    return std::make_pair(file, p.origin.line);
-  };
-  std::stable_sort(problems.begin(), problems.end(),
-                   [&](const Problem& a, const Problem& b) { return rank(a) < rank(b); });
-  std::vector<std::string> messages;
-  for (const auto& p : problems) messages.push_back(p.message());
-  return messages;
+  ProblemList list;
+  for (auto& p : problems) list.add(std::move(p));
+  return list.messages();
 }
 
 }  // namespace

@@ -3,8 +3,9 @@
 
 #include <string>
 
-#include "src/io/model_tree.hpp"
+#include "models/errors.hpp"
 #include "models/gear_system.hpp"
+#include "src/io/model_tree.hpp"
 
 namespace gearopt::io {
 
@@ -17,5 +18,16 @@ GearSystem buildGearSystem(const ModelTree& tree);
 // in the same form, pointing at the input that decides the failing quantity: the key itself, or
 // for derived fields the inputs behind them (mesh.contact_ratio → both outside diameters).
 std::string modelErrorMessage(const ModelTree& tree, const ModelError& error);
+
+// Runs `compute` (physics on the model of `tree`): a ModelError it throws becomes the InputError
+// of modelErrorMessage, pointing at the file (docs/contract.md: the model itself is bad input).
+template <typename F>
+auto withModelErrors(const ModelTree& tree, F&& compute) -> decltype(compute()) {
+  try {
+    return compute();
+  } catch (const ModelError& error) {
+    throw InputError(modelErrorMessage(tree, error));
+  }
+}
 
 }  // namespace gearopt::io

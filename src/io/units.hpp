@@ -1,6 +1,6 @@
 // The unit systems a model may be written in, and the one table of units GearOpt knows: what a
 // model value of each quantity is written in (input), and what summaries and CSV files print
-// (src/report/display_units.hpp builds its unit sets from this same table).
+// (src/io/display_units.hpp builds its unit sets from this same table).
 #pragma once
 
 #include <optional>

@@ -27,6 +27,8 @@ PyObject* gInputError = nullptr;
 PyObject* gNumericalFailure = nullptr;
 PyObject* gOutputError = nullptr;
 PyObject* gInterrupted = nullptr;
+// The threads of sweeps, samples and studies: GEAROPT_THREADS or set_threads (0: all CPUs).
+std::atomic<unsigned> gThreads{0};
 
 // The one place where the API's failures become Python's.
 void translateException(std::exception_ptr error) {
@@ -217,12 +219,12 @@ PYBIND11_MODULE(gearopt, m) {
       throw py::value_error(std::string("GEAROPT_THREADS=") + threads +
                             ": not a thread count (expected an integer 1 to 1024)");
     }
-    setDefaultThreadCount(static_cast<unsigned>(n));
+    gThreads = static_cast<unsigned>(n);
   }
 
   m.def("version", [] { return python::toPython(api::buildInfo()); },
         "The version, the git commit and the libraries' versions, as `gearopt --version` prints them.");
-  m.def("set_threads", [](unsigned threads) { setDefaultThreadCount(threads); }, py::arg("threads"),
+  m.def("set_threads", [](unsigned threads) { gThreads = threads; }, py::arg("threads"),
         "Threads of speed sweeps and dynamic objectives (0 = all cores, the default; GEAROPT_THREADS on the command "
         "line). Results do not depend on it.");
 
@@ -243,7 +245,7 @@ PYBIND11_MODULE(gearopt, m) {
             return document([&] {
               const api::StaticRun run = api::runStatic(model, torque);
               api::Document json = api::staticDocument(model, run);
-              if (samples) json["samples"] = api::staticSamples(model, run, *samples);
+              if (samples) json["samples"] = api::staticSamples(model, run, *samples, gThreads);
               return json;
             });
           },
@@ -275,10 +277,10 @@ PYBIND11_MODULE(gearopt, m) {
             api::Document json = watched(
                 [&](api::StopFlag stop) {
                   const api::SweepRun run =
-                      api::runSweep(model, {from, to, step}, torque, {}, stop, api::SweepSettings{strict, refine});
+                      api::runSweep(model, {from, to, step}, torque, {}, stop, api::SweepSettings{strict, refine, gThreads});
                   api::Document doc = api::sweepDocument(model, run);
                   // As the command line: the spread only of a sweep that ran to its end.
-                  if (samples && !run.interrupted) doc["samples"] = api::sweepSamples(model, run, *samples);
+                  if (samples && !run.interrupted) doc["samples"] = api::sweepSamples(model, run, *samples, gThreads);
                   return doc;
                 },
                 interrupted);
@@ -322,7 +324,7 @@ PYBIND11_MODULE(gearopt, m) {
                                    std::optional<std::string> algorithm, std::optional<std::string> objective,
                                    std::optional<int> maxEvaluations, std::optional<long long> seed) {
     const api::StudySource source = studySource(studyArg);
-    const api::StudyOptions options{algorithm, objective, maxEvaluations, seed};
+    const api::StudyOptions options{algorithm, objective, maxEvaluations, seed, gThreads};
     return studyCall([&](api::StopFlag stop) { return api::optimise(source, options, out, stop); }, out,
                  "the first evaluation");
   };
@@ -343,6 +345,7 @@ PYBIND11_MODULE(gearopt, m) {
         api::StudyOptions options;
         options.maxEvaluations = maxEvaluations;
         options.seed = seed;
+        options.threads = gThreads;
         return studyCall([&](api::StopFlag stop) { return api::report(source, options, out, stop); }, out, "the report");
       },
       py::arg("study"), py::arg("out") = py::none(), py::arg("max_evals") = py::none(), py::arg("seed") = py::none(),

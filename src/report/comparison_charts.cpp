@@ -5,18 +5,18 @@
 #include <limits>
 
 #include "src/io/numbers.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 #include "src/report/plots.hpp"
 #include "src/report/robust_charts.hpp"
 #include "src/study/robust_designs.hpp"
-#include "src/report/text.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::report {
 
 std::vector<ReportChart> comparisonCharts(const ComparisonReport& r, const MeshGeometry& geometry,
                                           const MeshTables& tables) {
   const UnitSystem units = r.system.units;
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   const std::string subtitle = chartSubtitle(r.modelFile, r.system, r.torque);
   const std::string len(u.deviation.label);  // deviations and STE (µm for metric models)
   std::vector<ReportChart> charts;
@@ -51,10 +51,10 @@ std::vector<ReportChart> comparisonCharts(const ComparisonReport& r, const MeshG
 
   std::string ptp;
   for (const DesignEvaluation& d : r.designs) {
-    ptp += (ptp.empty() ? "" : ", ") + d.title + " " + significant(u.deviation.fromSI(d.designStatic.stePtp), 4) + " " + len;
+    ptp += (ptp.empty() ? "" : ", ") + d.title + " " + io::significant(u.deviation.fromSI(d.designStatic.stePtp), 4) + " " + len;
   }
   charts.push_back({"static_transmission_error", "Static transmission error over one mesh cycle",
-                    "STE at the design torque, " + significant(u.torque.fromSI(r.torque), 6) + " " +
+                    "STE at the design torque, " + io::significant(u.torque.fromSI(r.torque), 6) + " " +
                         std::string(u.torque.label) + ", over one mesh cycle (one base pitch of pinion rotation). "
                         "PTP: " + ptp + ".",
                     overlay("Static transmission error over one mesh cycle", subtitle, ste)});
@@ -84,7 +84,7 @@ std::vector<ReportChart> comparisonCharts(const ComparisonReport& r, const MeshG
   const std::string speed = io::formatNumber(r.designSpeed) + " rpm";
   std::string factors;
   for (const DesignEvaluation& d : r.designs) {
-    factors += (factors.empty() ? "" : ", ") + d.title + " " + significant(d.designSpeed.dynamicFactor, 4);
+    factors += (factors.empty() ? "" : ", ") + d.title + " " + io::significant(d.designSpeed.dynamicFactor, 4);
   }
   charts.push_back({"dynamic_and_static_load", "Dynamic tooth load at the design speed",
                     "One tooth pair's dynamic load (solid, labelled with the design) and static load (dashed) through "
@@ -97,7 +97,7 @@ std::vector<ReportChart> comparisonCharts(const ComparisonReport& r, const MeshG
 }
 
 void robustCharts(const ComparisonReport& r, const std::string& subtitle, std::vector<ReportChart>& charts) {
-  const UnitSet u = summaryUnits(r.system.units);
+  const io::UnitSet u = io::summaryUnits(r.system.units);
   const auto axis = [](std::string label, std::string_view unit, bool zero = false) {
     Axis a;
     a.label = std::move(label);
@@ -108,7 +108,7 @@ void robustCharts(const ComparisonReport& r, const std::string& subtitle, std::v
   if (r.robust) {
     const RobustComparison& rb = *r.robust;
     const optim::ObjectiveKind kind = *optim::parseObjective(rb.objective);
-    const Unit value = study::objectiveUnit(kind, u);
+    const io::Unit value = study::objectiveUnit(kind, u);
     const bool tolerances = rb.tolerances.active();
     std::vector<DistributionCurve> ste, factor;
     for (std::size_t d = 0; d < rb.designs.size(); ++d) {
@@ -162,7 +162,7 @@ void robustCharts(const ComparisonReport& r, const std::string& subtitle, std::v
       const std::string ftitle = "Max dynamic factor over the speed band";
       charts.push_back({"robust_dynamic_factor_distribution", ftitle,
                         "Each design's max dynamic factor at each speed of the band at " +
-                            significant(u.torque.fromSI(rb.dynamicTorque), 5) + " " + std::string(u.torque.label) +
+                            io::significant(u.torque.fromSI(rb.dynamicTorque), 5) + " " + std::string(u.torque.label) +
                             ", over " + samplesText + ": median solid, 5th and 95th percentiles dashed, as drawn a "
                             "diamond.",
                         distributionChart(ftitle, subtitle, axis("Pinion speed", "rpm"), axis("Dynamic factor", ""),
@@ -171,7 +171,7 @@ void robustCharts(const ComparisonReport& r, const std::string& subtitle, std::v
   }
   if (r.pareto) {
     const ParetoComparison& p = *r.pareto;
-    const Unit a = study::objectiveUnit(p.objectives[0], u), b = study::objectiveUnit(p.objectives[1], u);
+    const io::Unit a = study::objectiveUnit(p.objectives[0], u), b = study::objectiveUnit(p.objectives[1], u);
     std::vector<std::pair<double, double>> front;
     for (const auto& v : p.front) front.emplace_back(a.fromSI(v[0]), b.fromSI(v[1]));
     std::vector<MarkedPoint> marked;

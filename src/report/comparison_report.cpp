@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "models/geometry.hpp"
 #include "src/io/numbers.hpp"
 #include "src/report/csv.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 #include "src/report/dynamic_report.hpp"
 #include "src/report/static_report.hpp"
-#include "src/report/text.hpp"
+#include "src/io/text.hpp"
 #include "src/study/dynamic_search.hpp"
 
 namespace gearopt::report {
@@ -19,13 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-std::string num(double value, int digits = 5) { return significant(value, digits); }
+std::string num(double value, int digits = 5) { return io::significant(value, digits); }
 
 std::string rpmText(double rpm) { return io::formatNumber(rpm) + " rpm"; }
 
-std::string torqueLabel(double torque, const Unit& unit) {
+std::string torqueLabel(double torque, const io::Unit& unit) {
   return num(unit.fromSI(torque), 5) + " " + std::string(unit.label);
 }
 
@@ -50,11 +48,11 @@ std::string statisticText(const RobustComparison& robust) {
 }
 
 // The rows of the robust comparison: each design on the same tolerance samples.
-void robustRows(const ComparisonReport& r, const UnitSet& u, std::vector<Row>& rows) {
+void robustRows(const ComparisonReport& r, const io::UnitSet& u, std::vector<Row>& rows) {
   if (!r.robust) return;
   const RobustComparison& rb = *r.robust;
   const bool tolerances = rb.tolerances.active();
-  const Unit value = study::objectiveUnit(*optim::parseObjective(rb.objective), u);
+  const io::Unit value = study::objectiveUnit(*optim::parseObjective(rb.objective), u);
   const std::string unit = value.label.empty() ? "" : " [" + std::string(value.label) + "]";
   const auto each = [&](const std::string& label, auto&& cell) {
     Row row{label, {}};
@@ -101,7 +99,7 @@ void robustRows(const ComparisonReport& r, const UnitSet& u, std::vector<Row>& r
   });
 }
 
-std::vector<Row> tableRows(const ComparisonReport& r, const UnitSet& u) {
+std::vector<Row> tableRows(const ComparisonReport& r, const io::UnitSet& u) {
   std::vector<Row> rows;
   const auto each = [&](const std::string& label, auto&& cell) {
     Row row{label, {}};
@@ -327,7 +325,7 @@ std::vector<double> DesignEvaluation::unsettledSurveySpeeds() const {
 }
 
 std::string comparisonSummary(const ComparisonReport& r, const fs::path& folder) {
-  const UnitSet u = summaryUnits(r.system.units);
+  const io::UnitSet u = io::summaryUnits(r.system.units);
   const std::string title = r.system.name.empty() ? r.studyFile : r.system.name + " (" + r.studyFile + ")";
   std::string text = title + ": static vs dynamic" + (r.robust ? " vs robust" : "") + " tip-relief optimum\n\n";
   text += "  design torque " + torqueLabel(r.torque, u.torque) + "; speed band " + rangeText(r.bandSpeeds, "rpm") + "\n";
@@ -340,17 +338,17 @@ std::string comparisonSummary(const ComparisonReport& r, const fs::path& folder)
   std::size_t labelWidth = 0;
   const std::size_t n = r.designs.size();
   std::vector<std::size_t> widths(n);
-  for (std::size_t d = 0; d < n; ++d) widths[d] = displayWidth(r.designs[d].title) + 2;
+  for (std::size_t d = 0; d < n; ++d) widths[d] = io::displayWidth(r.designs[d].title) + 2;
   for (const Row& row : rows) {
-    labelWidth = std::max(labelWidth, displayWidth(row.label) + 2);
-    for (std::size_t d = 0; d < n; ++d) widths[d] = std::max(widths[d], displayWidth(row.cells[d]) + 2);
+    labelWidth = std::max(labelWidth, io::displayWidth(row.label) + 2);
+    for (std::size_t d = 0; d < n; ++d) widths[d] = std::max(widths[d], io::displayWidth(row.cells[d]) + 2);
   }
-  text += "  " + padRight("", labelWidth);
-  for (std::size_t d = 0; d < n; ++d) text += padLeft(r.designs[d].title, widths[d]);
+  text += "  " + io::padRight("", labelWidth);
+  for (std::size_t d = 0; d < n; ++d) text += io::padLeft(r.designs[d].title, widths[d]);
   text += "\n";
   for (const Row& row : rows) {
-    text += "  " + padRight(row.label, labelWidth);
-    for (std::size_t d = 0; d < n; ++d) text += padLeft(row.cells[d], widths[d]);
+    text += "  " + io::padRight(row.label, labelWidth);
+    for (std::size_t d = 0; d < n; ++d) text += io::padLeft(row.cells[d], widths[d]);
     text += "\n";
   }
   text += "\n  " + dynamicNote(r) + "\n";
@@ -358,7 +356,7 @@ std::string comparisonSummary(const ComparisonReport& r, const fs::path& folder)
   if (const std::string note = robustNote(r); !note.empty()) text += "  " + note + "\n";
   if (r.pareto) {
     const ParetoComparison& p = *r.pareto;
-    const Unit a = study::objectiveUnit(p.objectives[0], u), b = study::objectiveUnit(p.objectives[1], u);
+    const io::Unit a = study::objectiveUnit(p.objectives[0], u), b = study::objectiveUnit(p.objectives[1], u);
     text += "  Pareto front of " + std::string(optim::objectiveName(p.objectives[0])) + " and " +
             std::string(optim::objectiveName(p.objectives[1])) + ": " + std::to_string(p.front.size()) +
             " non-dominated designs (NSGA-II, " + std::to_string(p.evaluations) + " evaluations in " +
@@ -549,7 +547,7 @@ Json comparisonJson(const ComparisonReport& r) {
 
 std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::path& folder,
                                            const ReportFileNames& names) {
-  const UnitSet u = fileUnits(r.system.units);
+  const io::UnitSet u = io::fileUnits(r.system.units);
   // Relief amounts and STE in the deviation unit (µm for metric models).
   const std::string len(u.deviation.suffix), stress(u.stress.suffix), torque(u.torque.suffix);
   std::vector<OutputFile> files;
@@ -562,7 +560,7 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
   }
   header.push_back("ste_ptp_" + len);
   header.push_back("ste_ptp_band_worst_" + len);
-  for (const double t : r.torqueBand) header.push_back("ste_ptp_" + len + "_at_" + significant(u.torque.fromSI(t), 6) + torque);
+  for (const double t : r.torqueBand) header.push_back("ste_ptp_" + len + "_at_" + io::significant(u.torque.fromSI(t), 6) + torque);
   header.push_back("max_dynamic_factor");
   header.push_back("max_dynamic_factor_rpm");
   for (const double rpm : r.tableSpeeds) header.push_back("dynamic_factor_at_" + io::formatNumber(rpm) + "rpm");
@@ -645,7 +643,7 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
   // robust.csv: each design's distribution over the samples, per duty-cycle case and per speed.
   if (r.robust) {
     const RobustComparison& rb = *r.robust;
-    const Unit value = study::objectiveUnit(*optim::parseObjective(rb.objective), u);
+    const io::Unit value = study::objectiveUnit(*optim::parseObjective(rb.objective), u);
     const std::string suffix = value.suffix.empty() ? "" : "_" + std::string(value.suffix);
     std::string robust = "design,quantity,torque_" + torque + ",rpm,nominal,mean,sd,p5,median,p95,worst\n";
     const auto rowOf = [&](const std::string& key, const std::string& quantity, double t, const std::string& rpm,
@@ -684,7 +682,7 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
   // pareto.csv: the front and where each design lies.
   if (r.pareto) {
     const ParetoComparison& p = *r.pareto;
-    const std::array<Unit, 2> units{study::objectiveUnit(p.objectives[0], u), study::objectiveUnit(p.objectives[1], u)};
+    const std::array<io::Unit, 2> units{study::objectiveUnit(p.objectives[0], u), study::objectiveUnit(p.objectives[1], u)};
     std::string paretoText = "point,design";
     for (std::size_t k = 0; k < 2; ++k) {
       std::string name(optim::objectiveName(p.objectives[k]));
@@ -706,8 +704,8 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
 }
 
 Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& names, const std::vector<Figure>& figures) {
-  const UnitSet u = summaryUnits(r.system.units);
-  const UnitSet fu = fileUnits(r.system.units);
+  const io::UnitSet u = io::summaryUnits(r.system.units);
+  const io::UnitSet fu = io::fileUnits(r.system.units);
   const std::string dev(u.deviation.label);  // STE (µm for metric models)
   Document doc;
   doc.title = (r.system.name.empty() ? r.modelFile : r.system.name) + ": static vs dynamic" +

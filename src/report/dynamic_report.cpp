@@ -2,36 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "models/errors.hpp"
+#include "src/io/model_tree.hpp"
 #include "src/io/numbers.hpp"
 #include "src/report/csv.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 #include "src/report/static_report.hpp"
-#include "src/report/text.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::report {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-std::string num(double value, int digits = 6) { return significant(value, digits); }
-
-std::string with(double value, std::string_view unit, int digits = 6) { return withUnit(value, unit, digits); }
-
-// "  label  a  b", columns aligned, no trailing blanks (as the static summary).
-std::string row(std::string_view label, const std::string& a, const std::string& b = {}) {
-  return summaryRow(label, a, b, 34, 24);
-}
-
-std::string list(const std::vector<double>& values, std::string_view unit, int digits = 6) {
-  std::string text;
-  for (const double v : values) text.append(text.empty() ? "" : ", ").append(num(v, digits));
-  if (text.empty()) return "none";
-  if (!unit.empty()) text.append(" ").append(unit);
-  return text;
-}
+const io::SummaryColumns kColumns{34, 24};  // "  label  a  b", columns aligned
 
 std::string title(const std::string& modelFile, const GearSystem& system) {
   return system.name.empty() ? modelFile : system.name + " (" + modelFile + ")";
@@ -61,7 +45,7 @@ std::size_t at(int pair, int positions, int k) {
   return static_cast<std::size_t>(pair) * static_cast<std::size_t>(positions) + static_cast<std::size_t>(k);
 }
 
-std::string meshCycleTable(const DynamicResult& r, const UnitSet& u) {
+std::string meshCycleTable(const DynamicResult& r, const io::UnitSet& u) {
   const std::string f(u.force.suffix);
   const std::string l(u.deviation.suffix);
   const std::string t(u.torque.suffix);
@@ -107,7 +91,7 @@ std::string meshCycleTable(const DynamicResult& r, const UnitSet& u) {
   return table.text();
 }
 
-std::string spectraTable(const DynamicResult& r, const UnitSet& u) {
+std::string spectraTable(const DynamicResult& r, const io::UnitSet& u) {
   const std::string l(u.deviation.suffix);
   CsvTable table({"harmonic", "frequency_Hz", "ste_" + l, "dte_" + l, "load_" + std::string(u.force.suffix)});
   for (std::size_t h = 0; h < r.harmonicFrequency.size(); ++h) {
@@ -153,12 +137,12 @@ std::vector<std::string> modeLines(const DriveTrain& drive, double lo, double hi
   for (const DriveMode& m : drive.modes) {
     std::string speeds;
     for (const double rpm : harmonicResonanceSpeeds(drive.pinionTeeth, m.frequency)) {
-      speeds += (speeds.empty() ? "" : ", ") + num(rpm, 5) + (rpm >= lo && rpm <= hi ? "*" : "");
+      speeds += (speeds.empty() ? "" : ", ") + io::significant(rpm, 5) + (rpm >= lo && rpm <= hi ? "*" : "");
     }
-    lines.push_back(padLeft(num(m.frequency, 5), 8) + " Hz  " + modeTitle(m) + " (strain energy: input shaft " +
-                    num(100.0 * m.energyShare[0], 2) + " %, mesh " + num(100.0 * m.energyShare[1], 2) +
-                    " %, output shaft " + num(100.0 * m.energyShare[2], 2) + " %), damping " +
-                    num(100.0 * m.dampingRatio, 3) + " %; mesh harmonics 1-" + std::to_string(kMaxHarmonic) +
+    lines.push_back(io::padLeft(io::significant(m.frequency, 5), 8) + " Hz  " + modeTitle(m) + " (strain energy: input shaft " +
+                    io::significant(100.0 * m.energyShare[0], 2) + " %, mesh " + io::significant(100.0 * m.energyShare[1], 2) +
+                    " %, output shaft " + io::significant(100.0 * m.energyShare[2], 2) + " %), damping " +
+                    io::significant(100.0 * m.dampingRatio, 3) + " %; mesh harmonics 1-" + std::to_string(kMaxHarmonic) +
                     " meet it at " + speeds + " rpm");
   }
   return lines;
@@ -183,56 +167,56 @@ std::string responseText(const DynamicResult& r) {
 
 std::string dynamicSummary(const DynamicReport& report) {
   const DynamicResult& r = report.result;
-  const UnitSet u = summaryUnits(report.system.units);
-  std::string text = title(report.modelFile, report.system) + ": dynamic analysis at " + num(r.rpm) + " rpm, " +
-                     with(u.torque.fromSI(report.torque), u.torque.label) + "\n\n";
+  const io::UnitSet u = io::summaryUnits(report.system.units);
+  std::string text = title(report.modelFile, report.system) + ": dynamic analysis at " + io::significant(r.rpm) + " rpm, " +
+                     io::withUnit(u.torque.fromSI(report.torque), u.torque.label) + "\n\n";
   if (r.undamped) text += undampedNote(r) + "\n";
   if (!r.settled && !r.undamped) {
     text += "NOT SETTLED: " + responseText(r) + "; the loads below are the window's\n\n";
   }
   text += "Speed and modes\n";
-  text += row("pinion speed", with(r.rpm, "rpm"));
-  text += row("mesh frequency", with(r.meshFrequency, "Hz"));
-  text += row("natural frequencies", list(r.naturalFrequencies, "Hz"));
-  text += row("resonance speeds", list(r.resonanceSpeeds, "rpm"), "(mesh frequency = natural frequency)");
+  text += kColumns.row("pinion speed", io::withUnit(r.rpm, "rpm"));
+  text += kColumns.row("mesh frequency", io::withUnit(r.meshFrequency, "Hz"));
+  text += kColumns.row("natural frequencies", io::valueList(r.naturalFrequencies, "Hz"));
+  text += kColumns.row("resonance speeds", io::valueList(r.resonanceSpeeds, "rpm"), "(mesh frequency = natural frequency)");
   for (const std::string& line : modeLines(report.drive, 1.0, 0.0)) text += "  " + line + "\n";
   text += "\nDynamic response\n";
-  text += row("dynamic factor", num(r.dynamicFactor, 5), "(max dynamic / max static load on one tooth pair)");
-  text += row("dynamic load factor", num(r.dynamicLoadFactor, 5), "(max dynamic load on one tooth pair / W)");
-  text += row("max load on one tooth pair", "dynamic " + with(u.force.fromSI(r.maxDynamicLoad), u.force.label),
-              "static " + with(u.force.fromSI(r.maxStaticLoad), u.force.label));
-  text += row("transmitted load W", with(u.force.fromSI(r.transmittedLoad), u.force.label));
+  text += kColumns.row("dynamic factor", io::significant(r.dynamicFactor, 5), "(max dynamic / max static load on one tooth pair)");
+  text += kColumns.row("dynamic load factor", io::significant(r.dynamicLoadFactor, 5), "(max dynamic load on one tooth pair / W)");
+  text += kColumns.row("max load on one tooth pair", "dynamic " + io::withUnit(u.force.fromSI(r.maxDynamicLoad), u.force.label),
+              "static " + io::withUnit(u.force.fromSI(r.maxStaticLoad), u.force.label));
+  text += kColumns.row("transmitted load W", io::withUnit(u.force.fromSI(r.transmittedLoad), u.force.label));
   if (r.statisticsPeriods > 1) {
-    text += row("peak load per mesh period", "99th percentile " + with(u.force.fromSI(r.periodPeakP99), u.force.label),
-                "smallest " + with(u.force.fromSI(r.periodPeakMin), u.force.label) + ", spread " +
-                    num(100.0 * r.periodPeakSpread, 3) + " % over " + std::to_string(r.statisticsPeriods) + " periods");
+    text += kColumns.row("peak load per mesh period", "99th percentile " + io::withUnit(u.force.fromSI(r.periodPeakP99), u.force.label),
+                "smallest " + io::withUnit(u.force.fromSI(r.periodPeakMin), u.force.label) + ", spread " +
+                    io::significant(100.0 * r.periodPeakSpread, 3) + " % over " + std::to_string(r.statisticsPeriods) + " periods");
   }
-  text += row("transmission error PTP", "dynamic " + with(u.deviation.fromSI(r.dtePtp), u.deviation.label, 4),
-              "static " + with(u.deviation.fromSI(r.stePtp), u.deviation.label, 4));
-  text += row("dynamic transmission error RMS", with(u.deviation.fromSI(r.dteRms), u.deviation.label, 4));
-  text += row("contact loss", r.contactLoss ? "yes, all pairs apart for " + num(100.0 * r.contactLossFraction, 3) +
+  text += kColumns.row("transmission error PTP", "dynamic " + io::withUnit(u.deviation.fromSI(r.dtePtp), u.deviation.label, 4),
+              "static " + io::withUnit(u.deviation.fromSI(r.stePtp), u.deviation.label, 4));
+  text += kColumns.row("dynamic transmission error RMS", io::withUnit(u.deviation.fromSI(r.dteRms), u.deviation.label, 4));
+  text += kColumns.row("contact loss", r.contactLoss ? "yes, all pairs apart for " + io::significant(100.0 * r.contactLossFraction, 3) +
                                                   " % of the time steps"
                                             : "no");
-  text += row("back contact", yesNo(r.backContact));
+  text += kColumns.row("back contact", yesNo(r.backContact));
   for (int gear = 0; gear < 2; ++gear) {
     const auto g = static_cast<std::size_t>(gear);
-    text += row(gear == 0 ? "max fillet stress, pinion" : "max fillet stress, gear",
-                "dynamic " + with(u.stress.fromSI(r.maxDynamicFilletStress[g]), u.stress.label, 5),
-                "static " + with(u.stress.fromSI(r.maxStaticFilletStress[g]), u.stress.label, 5));
+    text += kColumns.row(gear == 0 ? "max fillet stress, pinion" : "max fillet stress, gear",
+                "dynamic " + io::withUnit(u.stress.fromSI(r.maxDynamicFilletStress[g]), u.stress.label, 5),
+                "static " + io::withUnit(u.stress.fromSI(r.maxStaticFilletStress[g]), u.stress.label, 5));
   }
-  text += row("mesh efficiency", num(100.0 * r.meshEfficiency, 6) + " %",
+  text += kColumns.row("mesh efficiency", io::significant(100.0 * r.meshEfficiency, 6) + " %",
               r.undamped ? "(no friction when undamped)" : "(mean output / mean input power)");
-  text += row("load torque", with(u.torque.fromSI(r.loadTorque), u.torque.label), "(balancing, on the load)");
+  text += kColumns.row("load torque", io::withUnit(u.torque.fromSI(r.loadTorque), u.torque.label), "(balancing, on the load)");
   text += "\nSolution\n";
   if (r.undamped) {
-    text += row("periods integrated", std::to_string(r.periodsToSteadyState), "(UNDAMPED: no steady state)");
+    text += kColumns.row("periods integrated", std::to_string(r.periodsToSteadyState), "(UNDAMPED: no steady state)");
   } else {
-    text += row("response", responseText(r));
+    text += kColumns.row("response", responseText(r));
   }
-  text += row("periodicity residual", num(r.periodicityResidual, 3),
+  text += kColumns.row("periodicity residual", io::significant(r.periodicityResidual, 3),
               r.settled ? "(scaled mismatch after the orbit)" : "(scaled change over the window's last period)");
-  text += row("time steps per mesh period", std::to_string(r.stepsPerPeriod));
-  text += row("mesh positions",
+  text += kColumns.row("time steps per mesh period", std::to_string(r.stepsPerPeriod));
+  text += kColumns.row("mesh positions",
               std::to_string(r.positions) + " per base pitch, " + std::to_string(r.pairs) + " tooth pairs tracked");
   return text;
 }
@@ -310,17 +294,17 @@ nlohmann::ordered_json dynamicJson(const DynamicReport& report) {
 }
 
 std::vector<OutputFile> dynamicCsvFiles(const DynamicReport& report, const std::filesystem::path& folder) {
-  const UnitSet u = fileUnits(report.system.units);
+  const io::UnitSet u = io::fileUnits(report.system.units);
   return {{folder / "mesh_cycle.csv", meshCycleTable(report.result, u)},
           {folder / "spectra.csv", spectraTable(report.result, u)}};
 }
 
 std::string sweepSummary(const SweepReport& report) {
-  const UnitSet u = summaryUnits(report.system.units);
+  const io::UnitSet u = io::summaryUnits(report.system.units);
   const auto& results = report.results;
   std::string text = title(report.modelFile, report.system) + ": speed survey, " + std::to_string(results.size()) +
                      (results.size() == 1 ? " speed" : " speeds") + " at " +
-                     with(u.torque.fromSI(report.torque), u.torque.label) + "\n\n";
+                     io::withUnit(u.torque.fromSI(report.torque), u.torque.label) + "\n\n";
   const bool undamped = std::any_of(results.begin(), results.end(), [](const DynamicResult& r) { return r.undamped; });
   if (undamped && !results.empty()) text += undampedNote(results.front()) + "\n";
   const double lo = results.empty() ? 1.0 : results.front().rpm, hi = results.empty() ? 0.0 : results.back().rpm;
@@ -328,24 +312,24 @@ std::string sweepSummary(const SweepReport& report) {
   for (const std::string& line : modeLines(report.drive, lo, hi)) text += "  " + line + "\n";
   if (!results.empty()) {
     text +=
-        row("max static load on one tooth pair", with(u.force.fromSI(results.front().maxStaticLoad), u.force.label));
-    text += row("transmitted load W", with(u.force.fromSI(results.front().transmittedLoad), u.force.label));
+        kColumns.row("max static load on one tooth pair", io::withUnit(u.force.fromSI(results.front().maxStaticLoad), u.force.label));
+    text += kColumns.row("transmitted load W", io::withUnit(u.force.fromSI(results.front().transmittedLoad), u.force.label));
     const auto peak = std::max_element(results.begin(), results.end(),
                                        [](const auto& a, const auto& b) { return a.dynamicFactor < b.dynamicFactor; });
-    text += row("highest dynamic factor", num(peak->dynamicFactor, 5),
-                "at " + with(peak->rpm, "rpm") + " (max dynamic / max static tooth load)");
+    text += kColumns.row("highest dynamic factor", io::significant(peak->dynamicFactor, 5),
+                "at " + io::withUnit(peak->rpm, "rpm") + " (max dynamic / max static tooth load)");
     const auto applied = std::max_element(
         results.begin(), results.end(), [](const auto& a, const auto& b) { return a.dynamicLoadFactor < b.dynamicLoadFactor; });
-    text += row("highest dynamic load factor", num(applied->dynamicLoadFactor, 5),
-                "at " + with(applied->rpm, "rpm") + " (max dynamic tooth load / W)");
+    text += kColumns.row("highest dynamic load factor", io::significant(applied->dynamicLoadFactor, 5),
+                "at " + io::withUnit(applied->rpm, "rpm") + " (max dynamic tooth load / W)");
   }
   std::string unsettled;
   int added = 0;
   for (const auto& r : results) {
     if (r.refined) ++added;
     if (r.settled || r.undamped) continue;
-    unsettled += (unsettled.empty() ? "" : ", ") + num(r.rpm) + " (" + responseName(r.response, r.orbitPeriods) +
-                 ", peaks spread " + num(100.0 * r.periodPeakSpread, 2) + " %)";
+    unsettled += (unsettled.empty() ? "" : ", ") + io::significant(r.rpm) + " (" + responseName(r.response, r.orbitPeriods) +
+                 ", peaks spread " + io::significant(100.0 * r.periodPeakSpread, 2) + " %)";
   }
   if (!unsettled.empty()) {
     text += "  no orbit (window statistics of " + std::to_string(kWindowPeriods) + "+ periods reported): " + unsettled +
@@ -366,22 +350,22 @@ std::string sweepSummary(const SweepReport& report) {
       {"response", 20},
       {"periods", 8}};
   std::string header = " ";
-  for (const auto& [name, width] : columns) header.append(" ").append(padLeft(name, width));
+  for (const auto& [name, width] : columns) header.append(" ").append(io::padLeft(name, width));
   text += header + "\n";
   for (const auto& r : results) {
-    const std::vector<std::string> cells = {num(r.rpm) + (r.refined ? "+" : " "),
-                                            num(r.meshFrequency),
-                                            num(r.dynamicFactor, 5),
-                                            num(r.dynamicLoadFactor, 5),
-                                            num(u.force.fromSI(r.maxDynamicLoad), 6),
-                                            num(u.deviation.fromSI(r.dtePtp), 4),
+    const std::vector<std::string> cells = {io::significant(r.rpm) + (r.refined ? "+" : " "),
+                                            io::significant(r.meshFrequency),
+                                            io::significant(r.dynamicFactor, 5),
+                                            io::significant(r.dynamicLoadFactor, 5),
+                                            io::significant(u.force.fromSI(r.maxDynamicLoad), 6),
+                                            io::significant(u.deviation.fromSI(r.dtePtp), 4),
                                             yesNo(r.contactLoss),
                                             yesNo(r.backContact),
-                                            num(100.0 * r.meshEfficiency, 6),
+                                            io::significant(100.0 * r.meshEfficiency, 6),
                                             responseName(r.response, r.orbitPeriods),
                                             std::to_string(r.periodsToSteadyState)};
     std::string line = " ";
-    for (std::size_t c = 0; c < cells.size(); ++c) line.append(" ").append(padLeft(cells[c], columns[c].second));
+    for (std::size_t c = 0; c < cells.size(); ++c) line.append(" ").append(io::padLeft(cells[c], columns[c].second));
     text += line + "\n";
   }
   return text;
@@ -442,7 +426,7 @@ nlohmann::ordered_json sweepJson(const SweepReport& report) {
 }
 
 std::vector<OutputFile> sweepCsvFiles(const SweepReport& report, const std::filesystem::path& folder) {
-  const UnitSet u = fileUnits(report.system.units);
+  const io::UnitSet u = io::fileUnits(report.system.units);
   const std::string f(u.force.suffix), l(u.deviation.suffix);
   CsvTable table({"rpm", "dynamic_factor", "max_dynamic_load_" + f, "max_static_load_" + f, "contact_loss",
                   "back_contact", "dte_ptp_" + l, "mesh_efficiency", "converged", "periods", "dynamic_load_factor",
@@ -461,6 +445,15 @@ std::vector<OutputFile> sweepCsvFiles(const SweepReport& report, const std::file
                     std::to_string(r.transientPeriods), std::to_string(r.statisticsPeriods)});
   }
   return {{folder / "sweep.csv", table.text()}};
+}
+
+SurveyFactor parseSurveyFactor(const std::string& text, const std::string& name) {
+  if (text == "manual") return SurveyFactor::Manual;
+  if (text == "applied") return SurveyFactor::Applied;
+  throw InputError(name + " " + text + ": " +
+                   io::problemText("factor", text, "unknown dynamic factor",
+                                   "manual (max dynamic / max static tooth load) or applied (max dynamic tooth load / "
+                                   "transmitted load)"));
 }
 
 }  // namespace gearopt::report

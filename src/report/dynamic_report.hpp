@@ -34,6 +34,8 @@ std::vector<OutputFile> dynamicCsvFiles(const DynamicReport& report, const std::
 // Which dynamic factor the survey chart shows: the manual's 1/Kv (max dynamic / max static tooth
 // load) or the load factor of NASA's dynamic studies (max dynamic tooth load / W).
 enum class SurveyFactor { Manual, Applied };
+// "manual" or "applied"; another text is an InputError naming the argument `name`.
+SurveyFactor parseSurveyFactor(const std::string& text, const std::string& name);
 
 struct SweepReport {
   std::string modelFile;

@@ -1,33 +1,31 @@
 #include "src/report/harris_report.hpp"
 
-#include <numbers>
 
 #include "src/io/numbers.hpp"
 #include "src/report/csv.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 #include "src/report/static_report.hpp"
-#include "src/report/text.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::report {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace
 
 std::string harrisSummary(const HarrisReport& r) {
-  const UnitSet u = summaryUnits(r.system.units);
+  const io::UnitSet u = io::summaryUnits(r.system.units);
   const std::string title = r.system.name.empty() ? r.modelFile : r.system.name + " (" + r.modelFile + ")";
   std::string text = title + ": static transmission error against torque\n\n";
   const auto line = [](std::string_view a, std::string_view b, std::string_view c) {
-    return std::string("  ").append(padLeft(a, 16)).append("  ").append(padLeft(b, 16)).append("  ").append(c) + "\n";
+    return std::string("  ").append(io::padLeft(a, 16)).append("  ").append(io::padLeft(b, 16)).append("  ").append(c) + "\n";
   };
   text += line(std::string("torque [").append(u.torque.label).append("]"),
                std::string("PTP STE [").append(u.deviation.label).append("]"), "loaded contact ratio");
   for (const auto& s : r.results) {
-    text += line(significant(u.torque.fromSI(s.torque), 6), significant(u.deviation.fromSI(s.stePtp), 4),
-                 significant(s.meanLoadedPairs, 4));
+    text += line(io::significant(u.torque.fromSI(s.torque), 6), io::significant(u.deviation.fromSI(s.stePtp), 4),
+                 io::significant(s.meanLoadedPairs, 4));
   }
   return text;
 }
@@ -52,7 +50,7 @@ nlohmann::ordered_json harrisJson(const HarrisReport& r) {
 }
 
 std::vector<OutputFile> harrisCsvFiles(const HarrisReport& r, const std::filesystem::path& folder) {
-  const UnitSet u = fileUnits(r.system.units);
+  const io::UnitSet u = io::fileUnits(r.system.units);
   const std::string t(u.torque.suffix);
   const std::string l(u.deviation.suffix);
   CsvTable summary({"torque_" + t, "ste_ptp_" + l});

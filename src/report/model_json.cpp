@@ -1,14 +1,13 @@
 #include "src/report/model_json.hpp"
 
-#include <numbers>
 
+#include "src/io/schema.hpp"
 #include "src/io/units.hpp"
 
 namespace gearopt::report {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 nlohmann::ordered_json gearJson(const GearSpec& g) {
   return {{"teeth", g.teeth},
@@ -23,19 +22,6 @@ nlohmann::ordered_json gearJson(const GearSpec& g) {
           {"profile_shift", g.profileShift}};
 }
 
-const char* typeName(ModificationType type) {
-  switch (type) {
-    case ModificationType::None: return "none";
-    case ModificationType::Conventional: return "conventional";
-    case ModificationType::Linear: return "linear";
-    case ModificationType::Parabolic1: return "parabolic1";
-    case ModificationType::Parabolic2: return "parabolic2";
-    case ModificationType::Digitised: return "digitised";
-    case ModificationType::Fitted: return "fitted";
-  }
-  return "none";
-}
-
 nlohmann::ordered_json fittedReliefJson(const FittedRelief& r) {
   return {{"start_roll_deg", r.startRoll * kDegPerRad},
           {"end_roll_deg", r.endRoll * kDegPerRad},
@@ -45,7 +31,7 @@ nlohmann::ordered_json fittedReliefJson(const FittedRelief& r) {
 
 nlohmann::ordered_json modificationJson(const ModificationSpec& m) {
   nlohmann::ordered_json j;
-  j["type"] = typeName(m.type);
+  j["type"] = io::modificationTypeName(m.type);
   switch (m.type) {
     case ModificationType::Linear:
     case ModificationType::Parabolic1:

@@ -4,9 +4,10 @@
 #pragma once
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "models/errors.hpp"
 
 namespace gearopt::report {
 
@@ -15,14 +16,8 @@ struct OutputFile {
   std::string content;
 };
 
-// A file or folder could not be written (exit code 2: the user chose the place).
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Creates the folders, writes every file to a temporary sibling, then renames them all into
-// place. On any failure the temporary files are removed and OutputError is thrown; files already
+// place. On any failure the temporary files are removed and OutputError (models/errors.hpp) is thrown; files already
 // renamed stay (each rename is atomic).
 void writeFiles(const std::vector<OutputFile>& files);
 

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
-#include <numbers>
 #include <numeric>
 
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/numbers.hpp"
-#include "src/report/display_units.hpp"
-#include "src/report/text.hpp"
+#include "src/io/display_units.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::report {
 
@@ -18,7 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::size_t codeIndex(std::string_view name) {
@@ -43,7 +41,7 @@ SeriesStyle dashed() {
   return s;
 }
 
-std::vector<double> scaled(const std::vector<double>& si, const Unit& unit) {
+std::vector<double> scaled(const std::vector<double>& si, const io::Unit& unit) {
   std::vector<double> out;
   out.reserve(si.size());
   for (const double v : si) out.push_back(unit.fromSI(v));
@@ -94,7 +92,7 @@ ToothPath toothPath(const MeshTables& t, int pairs, int positions, std::initiali
 }
 
 template <typename Hide>
-std::vector<double> along(const ToothPath& path, const std::vector<double>& flat, const Unit& unit, Hide&& hide) {
+std::vector<double> along(const ToothPath& path, const std::vector<double>& flat, const io::Unit& unit, Hide&& hide) {
   std::vector<double> y;
   y.reserve(path.index.size());
   for (std::size_t n = 0; n < path.index.size(); ++n) {
@@ -103,13 +101,13 @@ std::vector<double> along(const ToothPath& path, const std::vector<double>& flat
   }
   return y;
 }
-std::vector<double> along(const ToothPath& path, const std::vector<double>& flat, const Unit& unit) {
+std::vector<double> along(const ToothPath& path, const std::vector<double>& flat, const io::Unit& unit) {
   return along(path, flat, unit, [](std::size_t) { return false; });
 }
 
 // Harmonics h = 1 … last of an amplitude spectrum, drawn as stems. The tail where every amplitude
 // is below 1 % of the largest is left off (at least 10 harmonics are shown).
-Series spectrumSeries(std::string label, const std::vector<double>& spectrum, const Unit& unit) {
+Series spectrumSeries(std::string label, const std::vector<double>& spectrum, const io::Unit& unit) {
   std::vector<double> h, a;
   double largest = 0.0;
   for (std::size_t i = 1; i < spectrum.size(); ++i) largest = std::max(largest, std::fabs(spectrum[i]));
@@ -204,14 +202,14 @@ PlotSelection plotSelection(const GearSystem& system, const std::optional<std::s
 }
 
 std::string chartSubtitle(const std::string& modelFile, const GearSystem& system, double torque) {
-  const UnitSet u = summaryUnits(system.units);
+  const io::UnitSet u = io::summaryUnits(system.units);
   std::string text = system.name.empty() ? modelFile : system.name + " (" + modelFile + ")";
-  return text + ", " + significant(u.torque.fromSI(torque), 6) + " " + std::string(u.torque.label);
+  return text + ", " + io::significant(u.torque.fromSI(torque), 6) + " " + std::string(u.torque.label);
 }
 
 Chart toothProfileChart(const MeshGeometry& g, const std::vector<ToothGeometry>& hobReference, UnitSystem units,
                         const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = hobReference.empty() ? "Tooth profile at the root" : "Tooth profile at the root: shaper-cut against hobbed";
   c.subtitle = subtitle;
@@ -259,7 +257,7 @@ Chart toothProfileChart(const MeshGeometry& g, const std::vector<ToothGeometry>&
 Chart profileModificationChart(const MeshGeometry& g, const Modification& m, UnitSystem units,
                                const std::string& subtitle) {
   constexpr int kSamples = 201;
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = "Profile modification chart";
   c.subtitle = subtitle;
@@ -280,7 +278,7 @@ Chart profileModificationChart(const MeshGeometry& g, const Modification& m, Uni
 }
 
 Chart toothDeflectionChart(const MeshTables& t, const StaticResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   const ToothPath path = toothPath(t, r.pairs, r.positions, {&r.pairLoad});
   Chart c;
   c.title = "Tooth deflection";
@@ -293,10 +291,10 @@ Chart toothDeflectionChart(const MeshTables& t, const StaticResult& r, UnitSyste
 }
 
 Chart staticTransmissionErrorChart(const StaticResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = "Static transmission error";
-  c.subtitle = subtitle + ", PTP " + significant(u.deviation.fromSI(r.stePtp), 4) + " " + std::string(u.deviation.label);
+  c.subtitle = subtitle + ", PTP " + io::significant(u.deviation.fromSI(r.stePtp), 4) + " " + std::string(u.deviation.label);
   c.x = rollAxis();
   c.y = valueAxis("Static transmission error", u.deviation.label);
   c.series.push_back(series("STE", degrees(r.rollAngle), scaled(r.ste, u.deviation)));
@@ -304,7 +302,7 @@ Chart staticTransmissionErrorChart(const StaticResult& r, UnitSystem units, cons
 }
 
 Chart staticToothLoadChart(const MeshTables& t, const StaticResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   const ToothPath path = toothPath(t, r.pairs, r.positions, {&r.pairLoad});
   Chart c;
   c.title = "Static tooth load";
@@ -321,7 +319,7 @@ Chart staticToothLoadChart(const MeshTables& t, const StaticResult& r, UnitSyste
 
 Chart staticToothStiffnessChart(const MeshTables& t, const StaticResult& r, UnitSystem units,
                                 const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   const ToothPath path = toothPath(t, r.pairs, r.positions, {&r.pairLoad});
   Chart c;
   c.title = "Static tooth stiffness";
@@ -334,20 +332,20 @@ Chart staticToothStiffnessChart(const MeshTables& t, const StaticResult& r, Unit
 }
 
 Chart steSpectrumChart(const StaticResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   return spectrumChart("FFT of the static transmission error",
                        spectrumSeries("STE", amplitudeSpectrum(r.ste), u.deviation), "Amplitude", u.deviation.label, subtitle);
 }
 
 Chart steSpectrumChart(const DynamicResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   return spectrumChart("FFT of the static transmission error",
                        spectrumSeries("STE", r.steSpectrum, u.deviation), "Amplitude", u.deviation.label,
-                       subtitle + ", mesh frequency " + significant(r.meshFrequency, 5) + " Hz");
+                       subtitle + ", mesh frequency " + io::significant(r.meshFrequency, 5) + " Hz");
 }
 
 Chart dynamicTransmissionErrorChart(const DynamicResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = "Dynamic transmission error";
   c.subtitle = subtitle;
@@ -360,11 +358,11 @@ Chart dynamicTransmissionErrorChart(const DynamicResult& r, UnitSystem units, co
 
 Chart dynamicToothLoadChart(const MeshTables& t, const DynamicResult& r, UnitSystem units,
                             const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   const ToothPath path = toothPath(t, r.pairs, r.positions, {&r.dynamicLoad, &r.staticLoad});
   Chart c;
   c.title = "Dynamic and static tooth load";
-  c.subtitle = subtitle + ", dynamic factor " + significant(r.dynamicFactor, 4);
+  c.subtitle = subtitle + ", dynamic factor " + io::significant(r.dynamicFactor, 4);
   c.x = rollAxis("Pinion roll angle of the contact");
   c.y = valueAxis("Tooth load", u.force.label, true);
   c.series.push_back(series("dynamic", path.roll, along(path, r.dynamicLoad, u.force)));
@@ -373,10 +371,10 @@ Chart dynamicToothLoadChart(const MeshTables& t, const DynamicResult& r, UnitSys
 }
 
 Chart dynamicLoadSpectrumChart(const DynamicResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   return spectrumChart("FFT of the dynamic tooth load",
                        spectrumSeries("total dynamic load", r.loadSpectrum, u.force), "Amplitude", u.force.label,
-                       subtitle + ", mesh frequency " + significant(r.meshFrequency, 5) + " Hz");
+                       subtitle + ", mesh frequency " + io::significant(r.meshFrequency, 5) + " Hz");
 }
 
 Chart frictionCoefficientChart(const MeshTables& t, const DynamicResult& r, UnitSystem units,
@@ -388,7 +386,7 @@ Chart frictionCoefficientChart(const MeshTables& t, const DynamicResult& r, Unit
   c.subtitle = subtitle + ", where the pair carries load";
   c.x = rollAxis("Pinion roll angle of the contact");
   c.y = valueAxis("Friction coefficient", "", true);
-  const Unit none{"", "", 1.0};
+  const io::Unit none{"", "", 1.0};
   c.series.push_back(series("one tooth pair", path.roll,
                             along(path, r.frictionCoefficient, none,
                                   [&](std::size_t i) { return !(r.dynamicLoad.at(i) > 0.0); })));
@@ -396,7 +394,7 @@ Chart frictionCoefficientChart(const MeshTables& t, const DynamicResult& r, Unit
 }
 
 Chart frictionTorqueChart(const DynamicResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = "Friction torque";
   c.subtitle = subtitle;
@@ -408,7 +406,7 @@ Chart frictionTorqueChart(const DynamicResult& r, UnitSystem units, const std::s
 }
 
 Chart dynamicStressChart(const MeshTables& t, const DynamicResult& r, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   const ToothPath path = toothPath(t, r.pairs, r.positions, {&r.dynamicLoad, &r.staticLoad});
   Chart c;
   c.title = "Dynamic fillet stress";
@@ -458,7 +456,7 @@ Chart speedSurveyChart(const std::vector<DynamicResult>& sweep, UnitSystem units
 }
 
 Chart harrisMapChartOf(const std::vector<HarrisCurve>& curves, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = "Harris map: peak-to-peak STE against torque";
   c.subtitle = subtitle;
@@ -496,7 +494,7 @@ Chart harrisMapChart(const std::vector<HarrisDesign>& designs, UnitSystem units,
 }
 
 Chart steFamilyChart(const std::vector<StaticResult>& results, UnitSystem units, const std::string& subtitle) {
-  const UnitSet u = summaryUnits(units);
+  const io::UnitSet u = io::summaryUnits(units);
   Chart c;
   c.title = "Static transmission error at each torque";
   c.subtitle = subtitle;
@@ -506,7 +504,7 @@ Chart steFamilyChart(const std::vector<StaticResult>& results, UnitSystem units,
   for (std::size_t i = 0; i < results.size(); ++i) {
     SeriesStyle style;
     style.line = kStyles[(i / kSeriesColours.size()) % kStyles.size()];  // colours first, then dashes
-    c.series.push_back(series(significant(u.torque.fromSI(results[i].torque), 6) + " " + std::string(u.torque.label),
+    c.series.push_back(series(io::significant(u.torque.fromSI(results[i].torque), 6) + " " + std::string(u.torque.label),
                               degrees(results[i].rollAngle), scaled(results[i].ste, u.deviation), style));
   }
   return c;
@@ -545,7 +543,7 @@ std::vector<OutputFile> harrisChartFiles(const HarrisReport& r, const PlotSelect
 std::vector<OutputFile> dynamicChartFiles(const DynamicReport& r, const MeshTables& tables,
                                           const PlotSelection& selection, const fs::path& folder) {
   const std::string sub =
-      chartSubtitle(r.modelFile, r.system, r.torque) + ", " + significant(r.result.rpm, 6) + " rpm";
+      chartSubtitle(r.modelFile, r.system, r.torque) + ", " + io::significant(r.result.rpm, 6) + " rpm";
   const UnitSystem units = r.system.units;
   const DynamicResult& d = r.result;
   std::vector<OutputFile> files;

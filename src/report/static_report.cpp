@@ -1,55 +1,37 @@
 #include "src/report/static_report.hpp"
 
 #include <algorithm>
-#include <numbers>
 #include <optional>
 
 #include "src/io/units.hpp"
 #include "src/report/csv.hpp"
-#include "src/report/display_units.hpp"
-#include "src/report/text.hpp"
+#include "src/io/display_units.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::report {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-std::string num(double value, int digits = 6) { return significant(value, digits); }
-
-std::string with(double value, std::string_view unit, int digits = 6) { return withUnit(value, unit, digits); }
-
-// "  label  a  b", columns aligned, no trailing blanks.
-std::string row(std::string_view label, const std::string& a, const std::string& b = {}) {
-  return summaryRow(label, a, b, 31, 19);
-}
-
-std::string list(const std::vector<double>& values, std::string_view unit, double scale = 1.0) {
-  std::string text;
-  for (const double v : values) text.append(text.empty() ? "" : ", ").append(num(v * scale));
-  if (text.empty()) text = "none";
-  if (!unit.empty()) text.append(" ").append(unit);
-  return text;
-}
+const io::SummaryColumns kColumns{31, 19};  // "  label  a  b", columns aligned
 
 double maxOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 double minOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
 
 const ToothGeometry& tooth(const MeshGeometry& g, int gear) { return gear == 0 ? g.pinion : g.gear; }
 
-std::string geometrySummary(const GearSystem& system, const MeshGeometry& g, const UnitSet& u) {
-  std::string text = "Geometry\n" + row("cutter", cutterText(system)) + row("", "pinion", "gear");
+std::string geometrySummary(const GearSystem& system, const MeshGeometry& g, const io::UnitSet& u) {
+  std::string text = "Geometry\n" + kColumns.row("cutter", cutterText(system)) + kColumns.row("", "pinion", "gear");
   const auto both = [&](std::string_view label, auto value) {
-    text += row(label, value(g.pinion), value(g.gear));
+    text += kColumns.row(label, value(g.pinion), value(g.gear));
   };
   const auto length = [&](double ToothGeometry::*field) {
-    return [&u, field](const ToothGeometry& t) { return with(u.length.fromSI(t.*field), u.length.label); };
+    return [&u, field](const ToothGeometry& t) { return io::withUnit(u.length.fromSI(t.*field), u.length.label); };
   };
   const auto roll = [](double ToothGeometry::*field) {
-    return [field](const ToothGeometry& t) { return with(t.*field * kDegPerRad, "deg", 5); };
+    return [field](const ToothGeometry& t) { return io::withUnit(t.*field * kDegPerRad, "deg", 5); };
   };
   both("teeth", [](const ToothGeometry& t) { return std::to_string(t.teeth); });
-  both("profile shift x", [](const ToothGeometry& t) { return num(t.profileShift, 6) + " modules"; });
+  both("profile shift x", [](const ToothGeometry& t) { return io::significant(t.profileShift, 6) + " modules"; });
   both("pitch radius", length(&ToothGeometry::pitchRadius));
   both("base radius", length(&ToothGeometry::baseRadius));
   both("outside radius", length(&ToothGeometry::outsideRadius));
@@ -60,41 +42,41 @@ std::string geometrySummary(const GearSystem& system, const MeshGeometry& g, con
   both("form roll angle", roll(&ToothGeometry::formRoll));
   both("first transition roll angle", roll(&ToothGeometry::firstTransitionRoll));
   for (int gear = 0; gear < 2; ++gear) {
-    text += row(gear == 0 ? "transition roll angles, pinion" : "transition roll angles, gear",
-                list(tooth(g, gear).transitionRolls, "deg", kDegPerRad));
+    text += kColumns.row(gear == 0 ? "transition roll angles, pinion" : "transition roll angles, gear",
+                io::valueList(tooth(g, gear).transitionRolls, "deg", 6, kDegPerRad));
   }
-  text += row("centre distance", with(u.length.fromSI(g.centerDistance), u.length.label));
+  text += kColumns.row("centre distance", io::withUnit(u.length.fromSI(g.centerDistance), u.length.label));
   if (g.centerDistance != g.tightCenterDistance) {
-    text += row("tight-mesh centre distance", with(u.length.fromSI(g.tightCenterDistance), u.length.label),
+    text += kColumns.row("tight-mesh centre distance", io::withUnit(u.length.fromSI(g.tightCenterDistance), u.length.label),
                 "(no backlash, inv a_w = inv a + 2 tan a (x1 + x2)/(z1 + z2))");
   }
-  text += row("operating pressure angle", with(g.operatingPressureAngle * kDegPerRad, "deg", 5));
-  text += row("backlash", with(u.length.fromSI(g.backlash), u.length.label),
+  text += kColumns.row("operating pressure angle", io::withUnit(g.operatingPressureAngle * kDegPerRad, "deg", 5));
+  text += kColumns.row("backlash", io::withUnit(u.length.fromSI(g.backlash), u.length.label),
               g.backlashFromCenterDistance ? "(left by the teeth at the given centre distance)" : "");
-  text += row("base pitch", with(u.length.fromSI(g.basePitch), u.length.label));
-  text += row("contact ratio", num(g.contactRatio, 4));
+  text += kColumns.row("base pitch", io::withUnit(u.length.fromSI(g.basePitch), u.length.label));
+  text += kColumns.row("contact ratio", io::significant(g.contactRatio, 4));
   return text;
 }
 
 // Each tip relief as ISO 21771 states it: start diameter d_Ca, length L_Ca along the path of contact
 // from the tip, and the amount C_a at the tip; "none" for a flank without one.
-std::string reliefSummaryText(const StaticReport& r, const UnitSet& u) {
+std::string reliefSummaryText(const StaticReport& r, const io::UnitSet& u) {
   std::optional<ReliefSummary> relief[2];
   for (int gear = 0; gear < 2; ++gear) {
     relief[gear] = reliefSummary(tooth(r.tables.geometry, gear), r.modification.gear[static_cast<std::size_t>(gear)]);
   }
   if (!relief[0] && !relief[1]) return "";
   const auto both = [&](std::string_view label, auto value) {
-    return row(label, relief[0] ? value(*relief[0]) : "none", relief[1] ? value(*relief[1]) : "none");
+    return kColumns.row(label, relief[0] ? value(*relief[0]) : "none", relief[1] ? value(*relief[1]) : "none");
   };
-  return "\nTip relief\n" + row("", "pinion", "gear") +
-         both("start roll angle", [](const ReliefSummary& s) { return with(s.startRoll * kDegPerRad, "deg", 5); }) +
+  return "\nTip relief\n" + kColumns.row("", "pinion", "gear") +
+         both("start roll angle", [](const ReliefSummary& s) { return io::withUnit(s.startRoll * kDegPerRad, "deg", 5); }) +
          both("start diameter d_Ca",
-              [&](const ReliefSummary& s) { return with(u.length.fromSI(s.startDiameter), u.length.label); }) +
+              [&](const ReliefSummary& s) { return io::withUnit(u.length.fromSI(s.startDiameter), u.length.label); }) +
          both("length from the tip L_Ca",
-              [&](const ReliefSummary& s) { return with(u.length.fromSI(s.startLength), u.length.label); }) +
+              [&](const ReliefSummary& s) { return io::withUnit(u.length.fromSI(s.startLength), u.length.label); }) +
          both("amount at the tip C_a",
-              [&](const ReliefSummary& s) { return with(u.deviation.fromSI(s.tipAmount), u.deviation.label, 4); });
+              [&](const ReliefSummary& s) { return io::withUnit(u.deviation.fromSI(s.tipAmount), u.deviation.label, 4); });
 }
 
 nlohmann::ordered_json reliefJson(const StaticReport& r) {
@@ -110,23 +92,23 @@ nlohmann::ordered_json reliefJson(const StaticReport& r) {
   return j;
 }
 
-std::string loadSummary(const StaticReport& r, const UnitSet& u) {
+std::string loadSummary(const StaticReport& r, const io::UnitSet& u) {
   const StaticResult& s = r.result;
   const double maxLoad = maxOf(s.pairLoad);
   std::string text = "Static solution\n";
-  text += row("torque", with(u.torque.fromSI(s.torque), u.torque.label));
-  text += row("transmitted load W = T/Rb1", with(u.force.fromSI(s.transmittedLoad), u.force.label));
-  text += row("static transmission error PTP", with(u.deviation.fromSI(s.stePtp), u.deviation.label, 4));
-  text += row("mesh stiffness mean", with(u.stiffness.fromSI(s.meanMeshStiffness), u.stiffness.label, 4));
-  text += row("mesh stiffness min, max", with(u.stiffness.fromSI(minOf(s.meshStiffness)), u.stiffness.label, 4),
-              with(u.stiffness.fromSI(maxOf(s.meshStiffness)), u.stiffness.label, 4));
-  const std::string share = std::string("(").append(num(100.0 * maxLoad / s.transmittedLoad, 4)).append(" % of W)");
-  text += row("max load on one tooth pair", with(u.force.fromSI(maxLoad), u.force.label), share);
-  text += row("loaded contact ratio", num(s.meanLoadedPairs, 4), "(mean number of loaded pairs)");
-  text += row("max fillet stress, pinion", with(u.stress.fromSI(s.maxFilletStress[0]), u.stress.label, 5));
-  text += row("max fillet stress, gear", with(u.stress.fromSI(s.maxFilletStress[1]), u.stress.label, 5));
-  text += row("natural frequencies", list(r.naturalFrequencies, "Hz"));
-  text += row("mesh positions", std::to_string(s.positions) + " per base pitch, " + std::to_string(s.pairs) +
+  text += kColumns.row("torque", io::withUnit(u.torque.fromSI(s.torque), u.torque.label));
+  text += kColumns.row("transmitted load W = T/Rb1", io::withUnit(u.force.fromSI(s.transmittedLoad), u.force.label));
+  text += kColumns.row("static transmission error PTP", io::withUnit(u.deviation.fromSI(s.stePtp), u.deviation.label, 4));
+  text += kColumns.row("mesh stiffness mean", io::withUnit(u.stiffness.fromSI(s.meanMeshStiffness), u.stiffness.label, 4));
+  text += kColumns.row("mesh stiffness min, max", io::withUnit(u.stiffness.fromSI(minOf(s.meshStiffness)), u.stiffness.label, 4),
+              io::withUnit(u.stiffness.fromSI(maxOf(s.meshStiffness)), u.stiffness.label, 4));
+  const std::string share = std::string("(").append(io::significant(100.0 * maxLoad / s.transmittedLoad, 4)).append(" % of W)");
+  text += kColumns.row("max load on one tooth pair", io::withUnit(u.force.fromSI(maxLoad), u.force.label), share);
+  text += kColumns.row("loaded contact ratio", io::significant(s.meanLoadedPairs, 4), "(mean number of loaded pairs)");
+  text += kColumns.row("max fillet stress, pinion", io::withUnit(u.stress.fromSI(s.maxFilletStress[0]), u.stress.label, 5));
+  text += kColumns.row("max fillet stress, gear", io::withUnit(u.stress.fromSI(s.maxFilletStress[1]), u.stress.label, 5));
+  text += kColumns.row("natural frequencies", io::valueList(r.naturalFrequencies, "Hz"));
+  text += kColumns.row("mesh positions", std::to_string(s.positions) + " per base pitch, " + std::to_string(s.pairs) +
                                    " tooth pairs tracked");
   return text;
 }
@@ -139,7 +121,7 @@ std::string pairColumn(int pair, std::string_view what, std::string_view suffix)
 struct Series {
   std::string what;
   const std::vector<double>* values;
-  Unit unit;
+  io::Unit unit;
 };
 std::string perPairTable(const StaticResult& s, const std::vector<Series>& series) {
   std::vector<std::string> header{"roll_angle_deg"};
@@ -158,7 +140,7 @@ std::string perPairTable(const StaticResult& s, const std::vector<Series>& serie
   return table.text();
 }
 
-std::string steTable(const StaticResult& s, const UnitSet& u) {
+std::string steTable(const StaticResult& s, const io::UnitSet& u) {
   CsvTable table({"roll_angle_deg", "ste_" + std::string(u.deviation.suffix),
                   "mesh_stiffness_" + std::string(u.stiffness.suffix)});
   for (std::size_t k = 0; k < static_cast<std::size_t>(s.positions); ++k) {
@@ -169,7 +151,7 @@ std::string steTable(const StaticResult& s, const UnitSet& u) {
 
 const char* cutterName(CutterType type) { return type == CutterType::Shaper ? "shaper" : "hob"; }
 
-std::string geometryTable(const MeshGeometry& g, const std::vector<ToothGeometry>& hobReference, const UnitSet& u) {
+std::string geometryTable(const MeshGeometry& g, const std::vector<ToothGeometry>& hobReference, const io::UnitSet& u) {
   const std::string l(u.length.suffix);
   CsvTable table({"gear", "cutter", "y_" + l, "h_" + l});
   const auto add = [&](const ToothGeometry& t, const char* gear) {
@@ -184,7 +166,7 @@ std::string geometryTable(const MeshGeometry& g, const std::vector<ToothGeometry
 }
 
 // δ(ε) over each gear's active profile, start of active profile to tip, in its own roll angle.
-std::string modificationTable(const MeshGeometry& g, const Modification& m, const UnitSet& u) {
+std::string modificationTable(const MeshGeometry& g, const Modification& m, const io::UnitSet& u) {
   constexpr int kSamples = 101;
   CsvTable table({"gear", "roll_angle_deg", "deviation_" + std::string(u.deviation.suffix)});
   for (int gear = 0; gear < 2; ++gear) {
@@ -221,7 +203,7 @@ nlohmann::ordered_json toothJson(const ToothGeometry& t) {
 
 std::string cutterText(const GearSystem& system) {
   if (system.cutterType == CutterType::Hob) return "hob";
-  return "shaper, " + std::to_string(system.cutterTeeth) + " teeth, x0 = " + num(system.cutterProfileShift, 6);
+  return "shaper, " + std::to_string(system.cutterTeeth) + " teeth, x0 = " + io::significant(system.cutterProfileShift, 6);
 }
 
 std::vector<std::vector<double>> perPair(const std::vector<double>& flat, int pairs, int positions) {
@@ -241,7 +223,7 @@ std::vector<double> degrees(const std::vector<double>& radians) {
 }
 
 std::string staticSummary(const StaticReport& r) {
-  const UnitSet u = summaryUnits(r.system.units);
+  const io::UnitSet u = io::summaryUnits(r.system.units);
   std::string title = r.system.name.empty() ? r.modelFile : r.system.name + " (" + r.modelFile + ")";
   return title + ": static analysis\n\n" + geometrySummary(r.system, r.tables.geometry, u) + reliefSummaryText(r, u) +
          "\n" + loadSummary(r, u);
@@ -301,7 +283,7 @@ nlohmann::ordered_json staticJson(const StaticReport& r) {
 }
 
 std::vector<OutputFile> staticCsvFiles(const StaticReport& r, const std::filesystem::path& folder) {
-  const UnitSet u = fileUnits(r.system.units);
+  const io::UnitSet u = io::fileUnits(r.system.units);
   const StaticResult& s = r.result;
   return {
       {folder / "ste.csv", steTable(s, u)},

@@ -33,7 +33,7 @@ DynamicSearchResult searchDynamicOptimum(const GearSystem& system, const MeshGeo
                                          const MeshTables& tables, double torque, const std::vector<double>& speeds,
                                          const optim::ReliefStudySettings& settings, const Modification& fixed,
                                          const optim::ShapeRun& start, const optim::SearchOptions& options,
-                                         const optim::ProgressFn& progress = {});
+                                         const optim::ProgressFn& progress = {}, const optim::Runners& runners = {});
 
 // The tie-break on the dynamic-factor plateau (docs/optimise.md, dynamic-load-rms): from the
 // dynamic optimum `x` (scaled, of `problem`), minimise dynamic-load-rms over the band subject to
@@ -50,7 +50,7 @@ inline constexpr double kTieBreakSlack = 1e-3;
 TieBreakResult tieBreakDynamicOptimum(const GearSystem& system, const MeshTables& tables, double torque,
                                       const std::vector<double>& speeds, const optim::ReliefProblem& problem,
                                       const std::vector<double>& x, double factor, double bound, int budget,
-                                      const std::atomic<bool>* stop = nullptr);
+                                      const std::atomic<bool>* stop = nullptr, const optim::Runners& runners = {});
 
 // How flat the objectives are around a design: the max dynamic factor over the band and
 // dynamic-load-rms at x ± `step` along each scaled variable (clamped to the box).
@@ -64,6 +64,6 @@ struct PlateauFlatness {
 };
 PlateauFlatness plateauAround(const GearSystem& system, const MeshTables& tables, double torque,
                               const std::vector<double>& speeds, const optim::ReliefProblem& problem,
-                              const std::vector<double>& x, double step = 0.02);
+                              const std::vector<double>& x, double step = 0.02, const optim::Runners& runners = {});
 
 }  // namespace gearopt::study

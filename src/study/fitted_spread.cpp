@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "optim/objective.hpp"
-#include "src/report/text.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::study {
 
@@ -21,7 +21,7 @@ optim::ObjectiveSettings sampledSettings(optim::ObjectiveKind kind, double torqu
 }
 
 optim::RobustEvaluation checked(optim::RobustEvaluation e) {
-  if (!e.ok()) throw optim::NumericalFailure(e.failure);
+  if (!e.ok()) throw NumericalFailure(e.failure);
   return e;
 }
 
@@ -51,17 +51,19 @@ bool hasFittedCovariance(const GearSystem& system) {
 }
 
 optim::RobustEvaluation fittedSteSpread(const GearSystem& system, const MeshTables& tables, const Modification& nominal,
-                                        double torque, int samples) {
-  const optim::RobustObjective objective(sampledSettings(optim::ObjectiveKind::StePtp, torque, samples), system, tables);
+                                        double torque, int samples, const optim::Runners& runners) {
+  const optim::RobustObjective objective(sampledSettings(optim::ObjectiveKind::StePtp, torque, samples), system, tables,
+                                         runners);
   return checked(objective.evaluate(nominal));
 }
 
 optim::RobustEvaluation fittedDynamicFactorSpread(const GearSystem& system, const MeshTables& tables,
                                                   const Modification& nominal, double torque,
-                                                  const std::vector<double>& speeds, int samples) {
+                                                  const std::vector<double>& speeds, int samples,
+                                                  const optim::Runners& runners) {
   optim::ObjectiveSettings settings = sampledSettings(optim::ObjectiveKind::DynamicFactor, torque, samples);
   settings.speeds = speeds;
-  const optim::RobustObjective objective(settings, system, tables);
+  const optim::RobustObjective objective(settings, system, tables, runners);
   return checked(objective.evaluate(nominal));
 }
 
@@ -69,8 +71,8 @@ Json steSpreadJson(const optim::RobustEvaluation& e) {
   return Json{{"count", e.samples}, {"source", "fitted covariance"}, {"ste_ptp_m", statisticsJson(e.statistics, e.nominal)}};
 }
 
-std::string steSpreadText(const optim::RobustEvaluation& e, const report::UnitSet& units) {
-  const auto v = [&](double x) { return report::significant(units.deviation.fromSI(x), 4); };
+std::string steSpreadText(const optim::RobustEvaluation& e, const io::UnitSet& units) {
+  const auto v = [&](double x) { return io::significant(units.deviation.fromSI(x), 4); };
   const std::string unit = " " + std::string(units.deviation.label);
   return "\n  PTP STE over " + std::to_string(e.samples) + " samples of the fitted covariance: as drawn " +
          v(e.nominal) + unit + "; mean " + v(e.statistics.mean) + ", sd " + v(e.statistics.sd) + ", p95 " +
@@ -100,15 +102,15 @@ Json dynamicSpreadJson(const optim::RobustEvaluation& e, const std::vector<doubl
 
 std::string dynamicSpreadText(const optim::RobustEvaluation& e, const std::vector<double>& speeds) {
   const std::size_t K = speeds.size();
-  const auto v = [](double x) { return report::significant(x, 4); };
+  const auto v = [](double x) { return io::significant(x, 4); };
   std::string text = "\n  dynamic factor over " + std::to_string(e.samples) + " samples of the fitted covariance:\n  " +
-                     report::padLeft("rpm", 10) + report::padLeft("as drawn", 12) + report::padLeft("mean", 12) +
-                     report::padLeft("sd", 12) + report::padLeft("p95", 12) + report::padLeft("worst", 12) + "\n";
+                     io::padLeft("rpm", 10) + io::padLeft("as drawn", 12) + io::padLeft("mean", 12) +
+                     io::padLeft("sd", 12) + io::padLeft("p95", 12) + io::padLeft("worst", 12) + "\n";
   for (std::size_t k = 0; k < K; ++k) {
     const optim::Statistics s = speedStatistics(e, K, k);
-    text += "  " + report::padLeft(report::significant(speeds[k], 6), 10) + report::padLeft(v(e.speedValues[0][k]), 12) +
-            report::padLeft(v(s.mean), 12) + report::padLeft(v(s.sd), 12) + report::padLeft(v(s.p95), 12) +
-            report::padLeft(v(s.worst), 12) + "\n";
+    text += "  " + io::padLeft(io::significant(speeds[k], 6), 10) + io::padLeft(v(e.speedValues[0][k]), 12) +
+            io::padLeft(v(s.mean), 12) + io::padLeft(v(s.sd), 12) + io::padLeft(v(s.p95), 12) +
+            io::padLeft(v(s.worst), 12) + "\n";
   }
   return text;
 }

@@ -13,7 +13,7 @@
 #include "models/modification.hpp"
 #include "models/static_analysis.hpp"
 #include "optim/robust_objective.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 
 namespace gearopt::study {
 
@@ -23,19 +23,20 @@ bool hasFittedCovariance(const GearSystem& system);
 // PTP STE of `nominal` (the model's modification) at `torque`, as drawn and at each sample (SI,
 // m). Throws NumericalFailure (optim) when a sample's static solution fails.
 optim::RobustEvaluation fittedSteSpread(const GearSystem& system, const MeshTables& tables, const Modification& nominal,
-                                        double torque, int samples);
+                                        double torque, int samples, const optim::Runners& runners = {});
 
 // The dynamic factor (max dynamic tooth load / W) at each of `speeds` (rpm), as drawn and at each
 // sample: speedValues[0][s * speeds + k], s = 0 as drawn.
 optim::RobustEvaluation fittedDynamicFactorSpread(const GearSystem& system, const MeshTables& tables,
                                                   const Modification& nominal, double torque,
-                                                  const std::vector<double>& speeds, int samples);
+                                                  const std::vector<double>& speeds, int samples,
+                                                  const optim::Runners& runners = {});
 
 // JSON `samples` of static: {count, source: "fitted covariance", ste_ptp_m: {nominal, mean, sd,
 // p95, worst}}.
 nlohmann::ordered_json steSpreadJson(const optim::RobustEvaluation& e);
 // The summary's lines, in the model's length unit.
-std::string steSpreadText(const optim::RobustEvaluation& e, const report::UnitSet& units);
+std::string steSpreadText(const optim::RobustEvaluation& e, const io::UnitSet& units);
 
 // JSON `samples` of sweep: {count, source, rpm: [...], dynamic_factor: {nominal, mean, sd, p95,
 // worst: [per speed]}, max_dynamic_factor: {nominal, mean, sd, p95, worst}} (the band's largest

@@ -29,15 +29,15 @@ optim::ObjectiveSettings objectiveFor(const Study& study, optim::ObjectiveKind k
 
 ParetoStudyResult runParetoStudy(const Study& study, const MeshTables& tables, const Modification& fixed,
                                  const std::function<void(const std::string&)>& progress,
-                                 const std::atomic<bool>* stop) {
+                                 const std::atomic<bool>* stop, const optim::Runners& runners) {
   const auto clock = std::chrono::steady_clock::now();
   const MeshGeometry& geometry = tables.geometry;
   const GearSystem& system = study.model.system;
   // Dynamic objectives with dynamic_search's orbit budget; an unsettled candidate is valued by its
   // window statistics (no penalty), so NSGA-II compares what the reports print.
   std::array<optim::RobustObjective, 2> objectives{
-      optim::RobustObjective(objectiveFor(study, study.pareto.objectives[0]), system, tables, 0, kDynamicSearchOptions),
-      optim::RobustObjective(objectiveFor(study, study.pareto.objectives[1]), system, tables, 0, kDynamicSearchOptions)};
+      optim::RobustObjective(objectiveFor(study, study.pareto.objectives[0]), system, tables, runners, kDynamicSearchOptions),
+      optim::RobustObjective(objectiveFor(study, study.pareto.objectives[1]), system, tables, runners, kDynamicSearchOptions)};
   const auto both = [&](const std::vector<Modification>& mods) {
     std::array<std::vector<optim::RobustEvaluation>, 2> e{objectives[0].evaluateBatch(mods),
                                                           objectives[1].evaluateBatch(mods)};
@@ -61,7 +61,7 @@ ParetoStudyResult runParetoStudy(const Study& study, const MeshTables& tables, c
         optim::ReliefStudySettings settings = study.relief;
         settings.search.stop = stop;
         const optim::ReliefStudyResult r = optim::optimiseRelief(geometry, tables, objective, settings, fixed);
-        if (r.status == optim::SearchStatus::NumericalFailure) throw optim::NumericalFailure(r.failure);
+        if (r.status == optim::SearchStatus::NumericalFailure) throw NumericalFailure(r.failure);
         if (r.runs.empty()) {
           result.interrupted = true;
           return result;
@@ -85,7 +85,7 @@ ParetoStudyResult runParetoStudy(const Study& study, const MeshTables& tables, c
         optim::SearchOptions options = study.report.dynamicSearch;
         options.stop = stop;
         const optim::SearchSummary s = optim::search(sp, options);
-        if (s.status == optim::SearchStatus::NumericalFailure) throw optim::NumericalFailure(s.failure);
+        if (s.status == optim::SearchStatus::NumericalFailure) throw NumericalFailure(s.failure);
         single.design = designAt(problem, s.x);
         single.algorithm = options.algorithm.text() + (staticStart ? " from the static optimum" : " from the box centre");
         single.evaluations = s.evaluations;
@@ -100,7 +100,7 @@ ParetoStudyResult runParetoStudy(const Study& study, const MeshTables& tables, c
     const auto e = both({result.single[0].design.modification, result.single[1].design.modification});
     for (std::size_t k = 0; k < 2; ++k) {
       for (std::size_t j = 0; j < 2; ++j) {
-        if (!e[j][k].ok()) throw optim::NumericalFailure(e[j][k].failure);
+        if (!e[j][k].ok()) throw NumericalFailure(e[j][k].failure);
         result.single[k].design.values[j] = e[j][k].value;
       }
     }
@@ -136,7 +136,7 @@ ParetoStudyResult runParetoStudy(const Study& study, const MeshTables& tables, c
     for (const SingleOptimum& s : result.single) {
       if (s.design.shapes == shapes) seeds.push_back(s.design.x);
     }
-    const std::string label = std::string(optim::shapeName(shapes[0])) + "/" + std::string(optim::shapeName(shapes[1]));
+    const std::string label = optim::shapesName(shapes);
     const optim::ParetoResult r = optim::paretoSearch(problem.dimension(), batch, options, seeds, [&](int g, int n) {
       if (progress) {
         progress("NSGA-II " + label + ": generation " + std::to_string(g) + "/" + std::to_string(options.generations) +

@@ -51,11 +51,11 @@ struct ParetoStudyResult {
 };
 
 // `fixed` is the model's modification of a gear that is not designed; study.relief.bounds must be
-// resolved. Numerical failure of a single-objective search is thrown as optim::NumericalFailure;
+// resolved. Numerical failure of a single-objective search is thrown as NumericalFailure;
 // NSGA-II's candidates that fail are flagged and left off the front.
 ParetoStudyResult runParetoStudy(const Study& study, const MeshTables& tables, const Modification& fixed,
                                  const std::function<void(const std::string&)>& progress = {},
-                                 const std::atomic<bool>* stop = nullptr);
+                                 const std::atomic<bool>* stop = nullptr, const optim::Runners& runners = {});
 
 // The objective settings of objective `kind` in the study (its duty cycle, tolerances, torque
 // and speeds).

@@ -1,35 +1,20 @@
 #include "src/study/robust_designs.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "src/io/numbers.hpp"
 #include "src/io/schema.hpp"
 #include "src/io/units.hpp"
 #include "src/io/yaml_writer.hpp"
-#include "src/report/text.hpp"
+#include "src/io/text.hpp"
 
 namespace gearopt::study {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace
-
-std::string modificationTypeText(ModificationType type) {
-  switch (type) {
-    case ModificationType::None: return "none";
-    case ModificationType::Conventional: return "conventional";
-    case ModificationType::Linear: return "linear";
-    case ModificationType::Parabolic1: return "parabolic1";
-    case ModificationType::Parabolic2: return "parabolic2";
-    case ModificationType::Digitised: return "digitised";
-    case ModificationType::Fitted: return "fitted";
-  }
-  return "none";
-}
 
 namespace {
 
@@ -39,7 +24,7 @@ Json statisticsJson(const optim::Statistics& s) {
 
 }  // namespace
 
-report::Unit objectiveUnit(optim::ObjectiveKind kind, const report::UnitSet& units) {
+io::Unit objectiveUnit(optim::ObjectiveKind kind, const io::UnitSet& units) {
   switch (kind) {
     case optim::ObjectiveKind::StePtp:
     case optim::ObjectiveKind::SteBand:
@@ -49,7 +34,7 @@ report::Unit objectiveUnit(optim::ObjectiveKind kind, const report::UnitSet& uni
     case optim::ObjectiveKind::DynamicLoadFactor:
     case optim::ObjectiveKind::DynamicLoadRms: break;
   }
-  return report::Unit{"", "", 1.0};
+  return io::Unit{"", "", 1.0};
 }
 
 std::vector<OnBound> onBound(const optim::ReliefProblem& problem, const std::vector<double>& x) {
@@ -70,6 +55,12 @@ std::vector<OnBound> onBound(const optim::ReliefProblem& problem, const std::vec
   return flags;
 }
 
+std::vector<OnBound> onBound(const optim::ShapeRun& run, const MeshGeometry& geometry,
+                             const optim::ReliefStudySettings& relief, const Modification& fixed) {
+  const optim::ReliefProblem problem(geometry, relief.variables, run.shapes, relief.bounds, fixed);
+  return onBound(problem, run.summary.x);
+}
+
 Json onBoundJson(const std::vector<OnBound>& flags) {
   Json list = Json::array();
   for (const OnBound& f : flags) {
@@ -86,8 +77,8 @@ std::string onBoundText(const std::vector<OnBound>& flags, const std::string& le
     const bool amount = f.variable.size() > 2 && f.variable.compare(f.variable.size() - 2, 2, "_m") == 0;
     std::string name = f.variable.substr(0, f.variable.rfind('_'));
     for (char& c : name) c = c == '_' ? ' ' : c;
-    const std::string value = amount ? report::significant(f.bound * lengthPerMetre, 5) + " " + lengthUnit
-                                     : report::significant(f.bound, 5) + "°";
+    const std::string value = amount ? io::significant(f.bound * lengthPerMetre, 5) + " " + lengthUnit
+                                     : io::significant(f.bound, 5) + "°";
     text += (text.empty() ? "" : "; ") + name + " at its " + (f.upper ? "upper" : "lower") + " bound " + value;
   }
   return text;
@@ -100,11 +91,11 @@ Json reliefJson(const Modification& mod, const GearSystem& system, int gear, boo
     j["start_roll_deg"] = relief->startRoll * kDegPerRad;
     j["amount_m"] = relief->amount;
     j["shape"] = designed ? std::string(optim::shapeName(relief->shape))
-                          : modificationTypeText(system.modification[g].type);
+                          : std::string(io::modificationTypeName(system.modification[g].type));
   } else if (std::holds_alternative<NoDeviation>(mod.gear[g])) {
     j["shape"] = "none";
   } else {
-    j["shape"] = designed ? "none" : modificationTypeText(system.modification[g].type);
+    j["shape"] = designed ? "none" : std::string(io::modificationTypeName(system.modification[g].type));
   }
   j["designed"] = designed;
   return j;

@@ -15,15 +15,16 @@
 #include "models/modification.hpp"
 #include "optim/objective.hpp"
 #include "optim/relief_problem.hpp"
+#include "optim/relief_search.hpp"
 #include "optim/robust_objective.hpp"
 #include "src/io/model_tree.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 
 namespace gearopt::study {
 
 // The unit of an objective's value: the STE objectives and dte-rms are lengths, dynamic-load a
 // force, the dynamic factor and dynamic-load-rms ratios (empty unit).
-report::Unit objectiveUnit(optim::ObjectiveKind kind, const report::UnitSet& units);
+io::Unit objectiveUnit(optim::ObjectiveKind kind, const io::UnitSet& units);
 
 // A design variable within 0.1 % of its range of a bound.
 struct OnBound {
@@ -34,6 +35,10 @@ struct OnBound {
 };
 inline constexpr double kOnBoundFraction = 1e-3;
 std::vector<OnBound> onBound(const optim::ReliefProblem& problem, const std::vector<double>& x);
+// Those of a search's best point: `relief` gives its variables and bounds, `fixed` the model's
+// modification of a gear that is not designed.
+std::vector<OnBound> onBound(const optim::ShapeRun& run, const MeshGeometry& geometry,
+                             const optim::ReliefStudySettings& relief, const Modification& fixed);
 nlohmann::ordered_json onBoundJson(const std::vector<OnBound>& flags);
 // "pinion start roll at its lower bound 20.854°" …, for the summaries; empty when none.
 std::string onBoundText(const std::vector<OnBound>& flags, const std::string& lengthUnit, double lengthPerMetre);
@@ -49,9 +54,6 @@ nlohmann::ordered_json evaluationJson(const optim::RobustEvaluation& e);
 // The model of `study` with `design`'s relief written in, in the model's own units (a gear that
 // is not designed keeps its modification); `tool` names the writer in the origin ("gearopt
 // optimise").
-// The model's own modification type as studies and the JSON name it ("linear", "fitted", ...).
-std::string modificationTypeText(ModificationType type);
-
 std::string designModelYaml(const io::ModelTree& tree, UnitSystem units,
                             const std::array<std::optional<optim::GearRelief>, 2>& design, const std::string& header,
                             const std::string& tool);

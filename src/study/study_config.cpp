@@ -4,25 +4,24 @@
 #include <cmath>
 #include <functional>
 #include <map>
-#include <numbers>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
 
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_tree.hpp"
 #include "src/io/numbers.hpp"
+#include "src/io/problem_list.hpp"
 #include "src/io/schema.hpp"
 #include "src/io/speed_range.hpp"
 #include "src/io/units.hpp"
-#include "src/map/map_outputs.hpp"
+#include "src/study/map_outputs.hpp"
 
 namespace gearopt::study {
 
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // The keys a study may hold, by section ("" = top level). A key not listed is an error.
 const std::map<std::string, std::vector<std::string>, std::less<>>& studyKeys() {
@@ -86,24 +85,18 @@ struct Entry {
 
 class Reader {
  public:
-  Reader(std::string file, bool lines) : file_(std::move(file)), lines_(lines) {}
+  Reader(std::string file, bool lines) : file_(file), lines_(lines), problems_(std::move(file), lines) {}
 
-  std::vector<std::string> messages() const {
-    std::vector<std::pair<int, std::string>> sorted = problems_;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<std::string> result;
-    for (const auto& p : sorted) result.push_back(p.second);
-    return result;
-  }
+  std::vector<std::string> messages() const { return problems_.messages(); }
   bool ok() const { return problems_.empty(); }
 
   void problem(int line, const std::string& field, const std::string& value, const std::string& what,
                const std::string& expected) {
-    problems_.push_back({line, where(line) + ": " + io::problemText(field, value, what, expected)});
+    problems_.add(line, io::problemText(field, value, what, expected));
   }
   void optionProblem(const std::string& option, const std::string& field, const std::string& value,
                      const std::string& what, const std::string& expected) {
-    problems_.push_back({0, option + ": " + io::problemText(field, value, what, expected)});
+    problems_.addOption(option, io::problemText(field, value, what, expected));
   }
   std::string where(int line) const { return line > 0 && lines_ ? file_ + ":" + std::to_string(line) : file_; }
 
@@ -261,7 +254,7 @@ class Reader {
   std::string file_;
   bool lines_ = true;  // false: the text is no file the user can open, its lines mean nothing to them
   std::map<std::string, Entry> entries_;
-  std::vector<std::pair<int, std::string>> problems_;
+  io::ProblemList problems_;
 };
 
 const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
@@ -758,20 +751,20 @@ void readMap(Reader& r, Study& study, double torqueFactor, const std::string& to
       list = one;
     }
     if (!list.IsSequence() || list.size() == 0) {
-      r.problem(e->line, "map.outputs", scalarText(e->node), "not a list of outputs", "a list among " + map::outputNamesText());
+      r.problem(e->line, "map.outputs", scalarText(e->node), "not a list of outputs", "a list among " + outputNamesText());
     } else {
       for (std::size_t i = 0; i < list.size(); ++i) {
         const YAML::Node item = list[i];
         const int line = item.Mark().is_null() ? e->line : item.Mark().line + 1;
         const std::string field = "map.outputs[" + std::to_string(i) + "]";
         const std::string name = scalarText(item);
-        const map::OutputSpec* spec = item.IsScalar() ? map::findOutput(name) : nullptr;
+        const OutputSpec* spec = item.IsScalar() ? findOutput(name) : nullptr;
         if (!spec) {
-          r.problem(line, field, name, "unknown output", "one of " + map::outputNamesText());
-        } else if (speedAxis && spec->need == map::OutputNeed::Static) {
+          r.problem(line, field, name, "unknown output", "one of " + outputNamesText());
+        } else if (speedAxis && spec->need == OutputNeed::Static) {
           std::string dynamic;
-          for (const auto& s : map::outputSpecs()) {
-            if (s.need != map::OutputNeed::Static) dynamic += (dynamic.empty() ? "" : ", ") + std::string(s.name);
+          for (const auto& s : outputSpecs()) {
+            if (s.need != OutputNeed::Static) dynamic += (dynamic.empty() ? "" : ", ") + std::string(s.name);
           }
           r.problem(line, field, name, "a static output on a speed axis (it does not vary with speed)",
                     "one of " + dynamic + ", or a torque or keys y axis");
@@ -786,8 +779,8 @@ void readMap(Reader& r, Study& study, double torqueFactor, const std::string& to
     m.outputs = {speedAxis ? "dynamic_load_factor" : "ste_ptp"};
   }
   if (const auto label = r.text("map.x_label")) {
-    if (!map::findDerived(*label)) {
-      r.problem(r.line("map.x_label"), "map.x_label", *label, "unknown derived quantity", "one of " + map::derivedNamesText());
+    if (!findDerived(*label)) {
+      r.problem(r.line("map.x_label"), "map.x_label", *label, "unknown derived quantity", "one of " + derivedNamesText());
     } else {
       m.xLabel = *label;
     }
@@ -1247,6 +1240,16 @@ optim::ReliefBounds resolveBounds(const Study& study, const MeshTables& tables) 
     if (!what.empty()) {
       throw InputError(study.boundsWhere + ": design.bounds = (pinion and gear " + what +
                        "): no common range for a tied design (expected overlapping pinion and gear bounds)");
+    }
+  }
+  // The defaults come from the physics (the single-pair deflection); at absurd torques the contact
+  // term can make it non-positive or non-finite.
+  for (const auto& b : bounds) {
+    for (const optim::Interval& i : {b.startRoll, b.amount}) {
+      if (!(std::isfinite(i.lower) && std::isfinite(i.upper) && i.lower < i.upper)) {
+        throw NumericalFailure("the default relief bounds are not a finite range (amount up to " +
+                               io::formatNumber(b.amount.upper) + " m at the design torque)");
+      }
     }
   }
   return bounds;

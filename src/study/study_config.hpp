@@ -64,8 +64,8 @@ struct MapSettings {
   std::vector<std::string> sets;     // map.set as KEY=VALUE, applied to every point before the axes
   MapAxis x;
   MapAxis y;
-  std::vector<std::string> outputs;  // map::outputSpecs() names, in the study's order
-  std::string xLabel;                // a map::derivedSpecs() name; empty = the x keys
+  std::vector<std::string> outputs;  // outputSpecs() names, in the study's order
+  std::string xLabel;                // a derivedSpecs() name; empty = the x keys
   double rpm = 0.0;                  // dynamic outputs without a speed axis: map.rpm, default operating.rpm_start
   std::string where;                 // "FILE:LINE" of the section
 };
@@ -111,7 +111,7 @@ Study loadStudyText(const std::string& text, const std::string& named, const std
 
 // The bounds of the search: the defaults at the design torque (pitch point to tip, 0 to 3× the
 // single-pair deflection) with the study's overrides applied. Throws InputError when a tied
-// design leaves no common range.
+// design leaves no common range, NumericalFailure when a bound is not a finite range.
 optim::ReliefBounds resolveBounds(const Study& study, const MeshTables& tables);
 
 }  // namespace gearopt::study

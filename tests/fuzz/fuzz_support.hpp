@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "models/gear_system.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_tree.hpp"
 #include "src/io/system_builder.hpp"
 

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/api/build_info.hpp"
 #include "src/api/gearopt.hpp"
+#include "src/report/build_info.hpp"
 #include "tests/src/test_support.hpp"
 
 namespace gearopt {
@@ -201,7 +201,7 @@ TEST(Api, OptimiseOfATreeStudyIsTheFiles) {
 TEST(Api, BuildInfoNamesTheCommitAndTheLibraries) {
   const api::Document info = api::buildInfo();
   EXPECT_EQ(info["gearopt_version"], GEAROPT_VERSION);
-  EXPECT_FALSE(std::string(api::gitCommit()).empty());
+  EXPECT_FALSE(std::string(report::gitCommit()).empty());
   for (const char* library : {"NLopt", "Ceres", "Eigen", "yaml-cpp", "pagmo2", "Boost"}) {
     ASSERT_TRUE(info["dependencies"].contains(library)) << library;
     EXPECT_NE(info["dependencies"][library], "unknown") << library;
@@ -214,8 +214,8 @@ TEST(Api, BuildInfoNamesTheCommitAndTheLibraries) {
   const testing::RunResult j = testing::runGearopt(
       {"static", casePath("TEST-1.yaml").string(), "--json", "-", "--quiet", "--out", "out"}, dir.path());
   const json run = json::parse(j.out)["run"];
-  EXPECT_EQ(run["git_commit"], api::gitCommit());
-  EXPECT_EQ(run["dependencies"].size(), api::dependencyVersions().size());
+  EXPECT_EQ(run["git_commit"], report::gitCommit());
+  EXPECT_EQ(run["dependencies"].size(), report::dependencyVersions().size());
 }
 
 TEST(Api, OptimizeIsAnAliasOfOptimise) {

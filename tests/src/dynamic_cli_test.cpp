@@ -10,9 +10,9 @@
 #include <regex>
 #include <sstream>
 
-#include "src/cli/dynamic_commands.hpp"
 #include "src/io/speed_range.hpp"
-#include "src/io/input_error.hpp"
+#include "src/io/speed_range.hpp"
+#include "models/errors.hpp"
 #include "src/io/system_builder.hpp"
 #include "src/io/yaml_reader.hpp"
 #include "tests/src/test_support.hpp"

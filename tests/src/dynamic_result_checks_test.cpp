@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "src/cli/result_checks.hpp"
+#include "src/analysis/checks.hpp"
 
 namespace gearopt {
 namespace {
@@ -25,7 +25,7 @@ DynamicResult soundResult() {
   return r;
 }
 
-TEST(DynamicResultProblem, SoundResultPasses) { EXPECT_FALSE(cli::dynamicResultProblem(soundResult()).has_value()); }
+TEST(DynamicResultProblem, SoundResultPasses) { EXPECT_FALSE(analysis::dynamicResultProblem(soundResult()).has_value()); }
 
 // A speed with no orbit delivers its window statistics: reported, flagged; --strict uses the text.
 TEST(DynamicResultProblem, NoOrbitIsReportedNotRefused) {
@@ -36,15 +36,15 @@ TEST(DynamicResultProblem, NoOrbitIsReportedNotRefused) {
   r.periodsToSteadyState = 1432;
   r.periodPeakSpread = 0.12;
   r.periodicityResidual = 1.93e-1;
-  EXPECT_FALSE(cli::dynamicResultProblem(r).has_value());
-  EXPECT_EQ(cli::unsettledText(r),
+  EXPECT_FALSE(analysis::dynamicResultProblem(r).has_value());
+  EXPECT_EQ(analysis::unsettledText(r),
             "no orbit of up to 8 mesh periods after 1432 periods (unsettled: per-period peaks spread 12 %)");
 }
 
 TEST(DynamicResultProblem, ANonFiniteIntegrationIsRefused) {
   DynamicResult r = soundResult();
   r.finite = false;
-  EXPECT_EQ(cli::dynamicResultProblem(r).value_or(""), "the integration did not stay finite");
+  EXPECT_EQ(analysis::dynamicResultProblem(r).value_or(""), "the integration did not stay finite");
 }
 
 // Idamp 0 has no steady state by design: it is reported, whatever its end-of-period mismatch.
@@ -53,19 +53,19 @@ TEST(DynamicResultProblem, UndampedIsReported) {
   r.undamped = true;
   r.converged = false;
   r.periodicityResidual = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(cli::dynamicResultProblem(r).has_value());
+  EXPECT_FALSE(analysis::dynamicResultProblem(r).has_value());
 }
 
 TEST(DynamicResultProblem, NaNInAnArrayIsNamedWithItsIndex) {
   DynamicResult r = soundResult();
   r.dte[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(cli::dynamicResultProblem(r).value_or(""), "dynamic transmission error[1] is not finite (nan)");
+  EXPECT_EQ(analysis::dynamicResultProblem(r).value_or(""), "dynamic transmission error[1] is not finite (nan)");
 }
 
 TEST(DynamicResultProblem, InfiniteDynamicFactor) {
   DynamicResult r = soundResult();
   r.dynamicFactor = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(cli::dynamicResultProblem(r).value_or(""), "dynamic factor is not finite (inf)");
+  EXPECT_EQ(analysis::dynamicResultProblem(r).value_or(""), "dynamic factor is not finite (inf)");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <regex>
 
 #include "src/io/digitised_profile.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/legacy_reader.hpp"
 #include "src/io/profile_chart.hpp"
 #include "src/io/system_builder.hpp"

@@ -12,7 +12,7 @@
 
 #include "models/geometry.hpp"
 #include "models/static_analysis.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/system_builder.hpp"
 #include "src/io/yaml_reader.hpp"

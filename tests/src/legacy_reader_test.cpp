@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/legacy_reader.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/system_builder.hpp"

@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/map/batch.hpp"
+#include "src/parallel/batch.hpp"
 #include "src/report/plots_map.hpp"
 #include "tests/src/png_image.hpp"
 #include "tests/src/test_support.hpp"
@@ -255,13 +255,13 @@ TEST(MapCli, BadInputIsFileLineAndWritesNothing) {
 }
 
 TEST(MapMpi, OnlyABuildWithoutMpiUnderALauncherOfSeveralIsRefused) {
-  const batch::LauncherInfo two{2, "OMPI_COMM_WORLD_SIZE=2"};
-  ASSERT_TRUE(batch::launcherProblem(false, two));
-  EXPECT_NE(batch::launcherProblem(false, two)->find("OMPI_COMM_WORLD_SIZE=2: started as one of 2 MPI processes"),
+  const parallel::LauncherInfo two{2, "OMPI_COMM_WORLD_SIZE=2"};
+  ASSERT_TRUE(parallel::launcherProblem(false, two));
+  EXPECT_NE(parallel::launcherProblem(false, two)->find("OMPI_COMM_WORLD_SIZE=2: started as one of 2 MPI processes"),
             std::string::npos);
-  EXPECT_FALSE(batch::launcherProblem(true, two));
-  EXPECT_FALSE(batch::launcherProblem(false, {1, "PMI_SIZE=1"}));
-  EXPECT_FALSE(batch::launcherProblem(false, {}));
+  EXPECT_FALSE(parallel::launcherProblem(true, two));
+  EXPECT_FALSE(parallel::launcherProblem(false, {1, "PMI_SIZE=1"}));
+  EXPECT_FALSE(parallel::launcherProblem(false, {}));
 }
 
 // A build without MPI started by mpirun (the launcher's variables): a clear message, exit 2.

@@ -3,7 +3,7 @@
 
 #include <numbers>
 
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "tests/src/test_support.hpp"
 

@@ -17,7 +17,7 @@
 
 #include "models/dynamic_analysis.hpp"
 #include "models/geometry.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/report/chart.hpp"
 #include "src/report/plots.hpp"

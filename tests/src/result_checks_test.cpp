@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "src/cli/result_checks.hpp"
+#include "src/analysis/checks.hpp"
 
 namespace gearopt {
 namespace {
@@ -21,25 +21,25 @@ StaticResult soundResult() {
   return r;
 }
 
-TEST(StaticResultProblem, SoundResultPasses) { EXPECT_FALSE(cli::staticResultProblem(soundResult()).has_value()); }
+TEST(StaticResultProblem, SoundResultPasses) { EXPECT_FALSE(analysis::staticResultProblem(soundResult()).has_value()); }
 
 TEST(StaticResultProblem, NonConvergence) {
   StaticResult r = soundResult();
   r.converged = false;
   r.maxIterations = 61;
-  EXPECT_EQ(cli::staticResultProblem(r).value_or(""), "the static solution did not converge (61 iterations)");
+  EXPECT_EQ(analysis::staticResultProblem(r).value_or(""), "the static solution did not converge (61 iterations)");
 }
 
 TEST(StaticResultProblem, NaNInAnArrayIsNamedWithItsIndex) {
   StaticResult r = soundResult();
   r.pairLoad[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(cli::staticResultProblem(r).value_or(""), "pair load[1] is not finite (nan)");
+  EXPECT_EQ(analysis::staticResultProblem(r).value_or(""), "pair load[1] is not finite (nan)");
 }
 
 TEST(StaticResultProblem, InfiniteSummaryValue) {
   StaticResult r = soundResult();
   r.stePtp = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(cli::staticResultProblem(r).value_or(""), "summary value[1] is not finite (inf)");
+  EXPECT_EQ(analysis::staticResultProblem(r).value_or(""), "summary value[1] is not finite (inf)");
 }
 
 }  // namespace

@@ -13,14 +13,14 @@
 
 #include "models/geometry.hpp"
 #include "models/static_analysis.hpp"
-#include "src/io/input_error.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/system_builder.hpp"
 #include "src/io/unit_conversion.hpp"
 #include "src/io/yaml_reader.hpp"
 #include "src/io/yaml_writer.hpp"
-#include "src/report/display_units.hpp"
+#include "src/io/display_units.hpp"
 #include "tests/src/system_compare.hpp"
 #include "tests/src/test_support.hpp"
 
@@ -203,15 +203,15 @@ TEST(MetricUnits, MetricFileStatesMillimetresAndMicrometres) {
 }
 
 TEST(MetricUnits, SummaryUnitsComeFromTheModelTable) {
-  const report::UnitSet metric = report::summaryUnits(UnitSystem::Metric);
+  const io::UnitSet metric = io::summaryUnits(UnitSystem::Metric);
   EXPECT_EQ(metric.length.label, "mm");
   EXPECT_EQ(metric.deviation.label, "µm");
   EXPECT_EQ(metric.stress.label, "MPa");
   EXPECT_DOUBLE_EQ(metric.deviation.fromSI(25.4e-6), 25.4);
   EXPECT_DOUBLE_EQ(metric.stress.fromSI(1e6), 1.0);
-  const report::UnitSet english = report::fileUnits(UnitSystem::English);
+  const io::UnitSet english = io::fileUnits(UnitSystem::English);
   EXPECT_DOUBLE_EQ(english.stiffness.fromSI(1.0), kInch / 4.4482216152605);  // 1 N/m in lb/in
-  EXPECT_EQ(report::fileUnits(UnitSystem::SI).deviation.label, "m");  // si CSV files stay in base SI
+  EXPECT_EQ(io::fileUnits(UnitSystem::SI).deviation.label, "m");  // si CSV files stay in base SI
 }
 
 TEST(MetricUnits, ConvertCommandAndMetricSummary) {

@@ -1,0 +1,30 @@
+#include "src/analysis/analysis.hpp"
+
+#include "models/dynamic_analysis.hpp"
+
+namespace gearopt::analysis {
+
+namespace fs = std::filesystem;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string absolutePath(const fs::path& path) {
+  std::error_code error;
+  const auto full = fs::absolute(path, error);
+  return (error ? path : full).lexically_normal().string();
+}
+
+unsigned threadCount(unsigned threads) { return threads > 0 ? threads : defaultThreadCount(); }
+
+Json runHead(const Destination& destination, unsigned threads) {
+  Json run;
+  run["seconds"] = secondsSince(destination.start);
+  run["threads"] = threadCount(threads);  // may differ between runs; results do not depend on it
+  return run;
+}
+
+void addJsonPath(Json& run, const Destination& destination) {
+  if (!destination.json.empty() && destination.json != "-") run["json_path"] = absolutePath(destination.json);
+}
+
+}  // namespace gearopt::analysis

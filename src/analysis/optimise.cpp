@@ -1,0 +1,157 @@
+#include "src/analysis/optimise.hpp"
+
+#include <cmath>
+
+#include "models/errors.hpp"
+#include "optim/objective.hpp"
+#include "optim/robust_objective.hpp"
+#include "src/analysis/pareto.hpp"
+#include "src/io/display_units.hpp"
+#include "src/io/numbers.hpp"
+#include "src/io/system_builder.hpp"
+#include "src/io/text.hpp"
+#include "src/parallel/batch.hpp"
+#include "src/parallel/distributed.hpp"
+#include "src/report/build_info.hpp"
+#include "src/study/robust_designs.hpp"
+
+namespace gearopt::analysis {
+
+namespace fs = std::filesystem;
+
+fs::path studyFolder(const study::Study& study, const Destination& destination) {
+  return destination.folder.empty() ? fs::path("results") / study.name : destination.folder;
+}
+
+OptimiseResult optimise(OptimiseRequest request, const ProgressFn& progress, StopFlag stop) {
+  OptimiseResult r;
+  r.study = std::move(request.study);
+  r.threads = request.threads;
+  study::Study& s = r.study;
+  const GearSystem& system = s.model.system;
+  r.geometry = io::withModelErrors(s.model.tree, [&] { return buildGeometry(system); });
+  r.tables = io::withModelErrors(s.model.tree, [&] { return buildMeshTables(system, r.geometry); });
+  r.fixed = io::withModelErrors(s.model.tree, [&] { return resolveModification(system, r.tables, s.relief.designTorque); });
+
+  // Under several MPI ranks the dynamic objectives' speed bands and the robust objectives'
+  // samples × cases × speeds go across the ranks; the ranks run the same search, and one whose
+  // objective goes across them stops with the collective stop (at the same evaluation).
+  parallel::DistributedObjectives distributed(stop);
+  const std::unique_ptr<optim::Objective> objective =
+      optim::makeObjective(s.objective, system, r.tables, distributed.runners(request.threads));
+  try {
+    r.baseline = (*objective)(r.fixed);
+    r.unmodified = (*objective)(Modification{});
+  } catch (const NumericalFailure& error) {
+    throw NumericalFailure(std::string(error.what()) + " (baseline designs)");
+  }
+  if (!std::isfinite(r.baseline) || !std::isfinite(r.unmodified)) {
+    throw NumericalFailure("the objective is not finite for the model's own modification (" +
+                           io::formatNumber(r.baseline) + ") or without modification (" +
+                           io::formatNumber(r.unmodified) + ")");
+  }
+  s.relief.bounds = study::resolveBounds(s, r.tables);
+
+  const io::Unit unit = study::objectiveUnit(s.objective.kind, io::summaryUnits(system.units));
+  const optim::ProgressFn evaluations = progress ? optim::ProgressFn([&](int done, double best) {
+    progress({"", done, 0, "evaluations", "best " + io::significant(unit.fromSI(best), 5) + " " + std::string(unit.label)});
+  })
+                                                 : optim::ProgressFn{};
+  // A static objective of one torque stays on each rank (nothing to split); its search takes the
+  // rank's own stop, and rank 0's result is the one written.
+  const optim::Objective::Capabilities can = objective->capabilities();
+  s.relief.search.stop = can.acrossRanks ? distributed.stop() : stop;
+  r.search = optim::optimiseRelief(r.geometry, r.tables, *objective, s.relief, r.fixed, evaluations);
+  if (r.search.status == optim::SearchStatus::NumericalFailure) throw NumericalFailure(r.search.failure);
+  r.interrupted = r.search.status == optim::SearchStatus::Interrupted;
+  if (r.interrupted && r.search.runs.empty()) return r;
+  const optim::ShapeRun& best = r.search.bestRun();
+
+  // A duty cycle or tolerances: the designs compared on the same samples. With tolerances the
+  // search above found the robust optimum; the nominal optimum is the same search with the
+  // tolerances off.
+  if (can.robust) {
+    const auto& robust = static_cast<const optim::RobustObjective&>(*objective);
+    const bool tolerances = s.objective.tolerances.active();
+    optim::ReliefStudyResult nominal;
+    if (tolerances && !r.interrupted) {
+      optim::ObjectiveSettings settings = s.objective;
+      settings.tolerances = {};
+      const std::unique_ptr<optim::Objective> nominalObjective =
+          optim::makeObjective(settings, system, r.tables, distributed.runners(request.threads));
+      nominal = optim::optimiseRelief(r.geometry, r.tables, *nominalObjective, s.relief, r.fixed, evaluations);
+      if (nominal.status == optim::SearchStatus::NumericalFailure) throw NumericalFailure(nominal.failure);
+    }
+    report::DesignSet& designs = r.designs;
+    const auto add = [&](const std::string& key, const Modification& mod, bool designed,
+                         std::vector<study::OnBound> flags) {
+      designs.keys.push_back(key);
+      designs.modifications.push_back(mod);
+      designs.designed.push_back(designed);
+      designs.onBound.push_back(std::move(flags));
+    };
+    const std::vector<study::OnBound> bestOnBound = study::onBound(best, r.geometry, s.relief, r.fixed);
+    if (tolerances) add("robust_optimum", best.modification, true, bestOnBound);
+    if (!nominal.runs.empty()) {
+      add("nominal_optimum", nominal.bestRun().modification, true,
+          study::onBound(nominal.bestRun(), r.geometry, s.relief, r.fixed));
+    } else if (!tolerances) {
+      add("nominal_optimum", best.modification, true, bestOnBound);
+    }
+    add("model", r.fixed, false, {});
+    add("unmodified", Modification{}, false, {});
+    designs.evaluations = robust.evaluateBatch(designs.modifications);
+    for (std::size_t i = 0; i < designs.keys.size(); ++i) {
+      if (!designs.evaluations[i].ok()) {
+        throw NumericalFailure(report::designTitle(designs.keys[i]) + ": " + designs.evaluations[i].failure);
+      }
+    }
+  }
+  return r;
+}
+
+Outputs optimiseOutputs(const OptimiseResult& r, const Destination& destination) {
+  const study::Study& s = r.study;
+  Outputs out;
+  out.interrupted = r.interrupted;
+  if (r.search.runs.empty()) {
+    out.message = "interrupted before the first evaluation; nothing written\n";
+    return out;
+  }
+  const fs::path folder = studyFolder(s, destination);
+  const fs::path historyPath = folder / "history.csv";
+  const fs::path modelPath = folder / (s.name + "-best.yaml");
+  const report::OptimiseReport report{s, r.geometry, r.fixed, r.search, r.baseline, r.unmodified, r.designs,
+                                      r.interrupted};
+  out.document = report::optimiseJson(report);
+  Json run = runHead(destination, r.threads);
+  run["ranks"] = parallel::ranks().size;  // MPI ranks the evaluation batches went across
+  run["search_seconds"] = r.search.seconds;
+  run["history_csv"] = absolutePath(historyPath);
+  run["best_model"] = absolutePath(modelPath);
+  report::addBuildInfo(run);
+  run["study_path"] = absolutePath(s.file);
+  run["model_path"] = absolutePath(s.modelPath);
+  run["out_dir"] = absolutePath(folder);
+  addJsonPath(run, destination);
+  out.document["run"] = run;
+
+  const std::string header = "Best design of study " + fs::path(s.file).filename().string() + " (gearopt optimise " +
+                             std::string(GEAROPT_VERSION) + ", " + std::string(optim::objectiveName(s.objective.kind)) +
+                             ", " + s.relief.search.algorithm.text() + ", seed " +
+                             std::to_string(s.relief.search.seed) + ")\nfrom model " + s.modelPath.filename().string();
+  out.files = {{historyPath, report::historyCsv(report)},
+               {modelPath, study::designModelYaml(s.model.tree, s.model.system.units, r.search.bestRun().design,
+                                                  header, "gearopt optimise")},
+               {folder / "summary.json", out.document.dump(2) + "\n"}};
+  out.summary = report::optimiseSummary(report, folder);
+  return out;
+}
+
+Outputs optimiseStudy(OptimiseRequest request, const Destination& destination, const ProgressFn& progress,
+                      StopFlag stop) {
+  if (request.study.pareto.enabled) return paretoOutputs(paretoOptimise(std::move(request), progress, stop), destination);
+  return optimiseOutputs(optimise(std::move(request), progress, stop), destination);
+}
+
+}  // namespace gearopt::analysis

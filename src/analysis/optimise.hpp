@@ -1,0 +1,50 @@
+// `optimise`: the tip-relief search of a study (configs/studies/*.yaml), and with a duty cycle or
+// tolerances the designs compared on the same samples; with `objectives: [A, B]` the Pareto front
+// (src/analysis/pareto.hpp).
+#pragma once
+
+#include "models/geometry.hpp"
+#include "optim/relief_search.hpp"
+#include "src/analysis/analysis.hpp"
+#include "src/report/optimise_report.hpp"
+#include "src/study/study_config.hpp"
+
+namespace gearopt::analysis {
+
+struct OptimiseRequest {
+  study::Study study;    // loaded, with its overrides
+  unsigned threads = 0;  // per process; 0 = all CPUs
+};
+
+struct OptimiseResult {
+  study::Study study;  // its bounds resolved
+  MeshGeometry geometry;
+  MeshTables tables;
+  Modification fixed;  // the model's own modification at the design torque
+  double baseline = 0.0, unmodified = 0.0;  // the objective of the model's relief and of none
+  optim::ReliefStudyResult search;
+  report::DesignSet designs;  // with a duty cycle or tolerances
+  bool interrupted = false;   // `stop` came: the best design so far (none if search.runs is empty)
+  unsigned threads = 0;
+};
+
+// Under several MPI ranks the dynamic objectives' speed bands and the robust objectives' samples
+// × cases × speeds go across the ranks (every rank runs the same search). `progress` after each
+// evaluation. InputError for an impossible model or bounds; NumericalFailure when the baselines,
+// the search or the designs' evaluations fail.
+OptimiseResult optimise(OptimiseRequest request, const ProgressFn& progress = {}, StopFlag stop = nullptr);
+
+// The JSON document (with "run"), history.csv, the best model and summary.json in
+// destination.folder (default results/<study-name>/), and the summary; nothing to report when
+// interrupted before the first evaluation.
+Outputs optimiseOutputs(const OptimiseResult& result, const Destination& destination);
+
+// The study's search as `gearopt optimise` runs it: the Pareto front for two objectives, else the
+// tip-relief search; its outputs.
+Outputs optimiseStudy(OptimiseRequest request, const Destination& destination, const ProgressFn& progress = {},
+                      StopFlag stop = nullptr);
+
+// results/<study-name>/ unless the destination names a folder.
+std::filesystem::path studyFolder(const study::Study& study, const Destination& destination);
+
+}  // namespace gearopt::analysis

@@ -1,0 +1,50 @@
+// The results of the analyses of one model (static, harris, dynamic, sweep), as the computation
+// layer returns them and the C++ package hands them on (api::StaticRun is analysis::StaticRun):
+// plain values, SI, physics types only — installed with the package as <gearopt/analysis/results.hpp>.
+#pragma once
+
+#include <vector>
+
+#include "models/dynamic_analysis.hpp"
+#include "models/gear_system.hpp"
+#include "models/modification.hpp"
+#include "models/static_analysis.hpp"
+
+namespace gearopt::analysis {
+
+struct StaticRun {
+  double torque = 0.0;  // N·m
+  MeshTables tables;
+  Modification modification;  // resolved at the torque
+  StaticResult result;
+  std::vector<double> naturalFrequencies;  // Hz, with the mean mesh stiffness
+};
+
+struct HarrisRun {
+  std::vector<double> torques;        // N·m, in the order asked
+  std::vector<StaticResult> results;  // the completed prefix of torques (all of them unless interrupted)
+  bool interrupted = false;
+};
+
+struct DynamicRun {
+  double torque = 0.0;  // N·m
+  DynamicResult result;
+  DriveTrain drive;     // the drive train at the run's torque: natural frequencies, modes
+  MeshTables tables;    // the model's (the charts' tooth outlines)
+};
+
+struct SweepRun {
+  double torque = 0.0;       // N·m
+  std::vector<double> rpms;  // the speeds asked
+  // Ascending speed, the speeds refinement added marked `refined`; the completed speeds when
+  // interrupted (a prefix of rpms when it came during the survey itself).
+  std::vector<DynamicResult> results;
+  bool interrupted = false;
+  DriveTrain drive;                        // natural frequencies, modes
+  std::vector<double> naturalFrequencies;  // Hz (drive.naturalFrequencies)
+  std::vector<double> resonanceSpeeds;     // rpm, mesh frequency = each natural frequency
+  MeshTables tables;                       // the model's, for the samples of a fitted covariance
+  Modification modification;               // the model's relief at the torque
+};
+
+}  // namespace gearopt::analysis

@@ -1,0 +1,157 @@
+#include "src/analysis/static.hpp"
+
+#include "models/errors.hpp"
+#include "models/geometry.hpp"
+#include "src/analysis/checks.hpp"
+#include "src/io/display_units.hpp"
+#include "src/io/system_builder.hpp"
+#include "src/io/units.hpp"
+#include "src/report/build_info.hpp"
+#include "src/report/harris_report.hpp"
+#include "src/report/static_report.hpp"
+#include "src/study/fitted_spread.hpp"
+
+namespace gearopt::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A result is only reported if the solver converged and every number in it is finite.
+void requireSound(const StaticResult& result, const std::string& context) {
+  if (const auto problem = staticResultProblem(result)) throw NumericalFailure(*problem + " " + context);
+}
+
+}  // namespace
+
+fs::path modelFolder(const fs::path& modelFile, const std::string& job, const Destination& destination) {
+  if (!destination.folder.empty()) return destination.folder;
+  return fs::path("results") / modelFile.stem() / job;
+}
+
+Json modelRunJson(const fs::path& modelFile, const fs::path& folder, const Destination& destination,
+                  unsigned threads) {
+  Json run = runHead(destination, threads);
+  report::addBuildInfo(run);
+  run["model_path"] = absolutePath(modelFile);
+  run["out_dir"] = absolutePath(folder);
+  addJsonPath(run, destination);
+  return run;
+}
+
+StaticRun runStatic(const io::LoadedModel& model, const StaticRequest& request) {
+  const GearSystem& system = model.system;
+  if (request.samples) checkSamples(*request.samples, system, request.names.samples);
+  const std::string& name = request.names.torque;
+  StaticRun c;
+  c.torque = request.torque ? torqueArgument(name, *request.torque, system.units) : system.torque;
+  c.tables = io::withModelErrors(model.tree, [&] { return buildMeshTables(system, buildGeometry(system)); });
+  // A torque that bends the teeth past a tenth of the module is refused.
+  if (request.torque) checkTorqueArgument(name, *request.torque, c.torque, model, c.tables);
+  c.modification = io::withModelErrors(model.tree, [&] { return resolveModification(system, c.tables, c.torque); });
+  c.result = io::withModelErrors(model.tree, [&] { return solveStatic(c.tables, c.modification, c.torque); });
+  requireSound(c.result, torqueText(c.torque, system.units));
+  c.naturalFrequencies = io::withModelErrors(
+      model.tree, [&] { return naturalFrequencies(system, c.tables.geometry, c.result.meanMeshStiffness); });
+  if (const auto problem = nonFinite(c.naturalFrequencies, "natural frequency")) throw NumericalFailure(*problem);
+  return c;
+}
+
+optim::RobustEvaluation staticSpread(const io::LoadedModel& model, const StaticRun& run, int samples,
+                                     const std::string& name, unsigned threads) {
+  checkSamples(samples, model.system, name);
+  return io::withModelErrors(model.tree, [&] {
+    try {
+      return study::fittedSteSpread(model.system, run.tables, run.modification, run.torque, samples, threads);
+    } catch (const NumericalFailure& e) {
+      throw NumericalFailure(std::string(e.what()) + " (a sample of the fitted covariance)");
+    }
+  });
+}
+
+Outputs staticOutputs(const io::LoadedModel& model, const fs::path& modelFile, const StaticRun& run,
+                      const StaticRequest& request, const report::PlotSelection& plots, const Destination& destination) {
+  const GearSystem& system = model.system;
+  // A shaper-cut model is compared with the same gears hobbed (geometry.csv, tooth_profile),
+  // unless the hob cannot cut them (a tip round too large for the rack, ...).
+  std::vector<ToothGeometry> hobReference;
+  if (system.cutterType == CutterType::Shaper) {
+    try {
+      hobReference = {buildToothGeometry(system, true, CutterType::Hob), buildToothGeometry(system, false, CutterType::Hob)};
+    } catch (const ModelError&) {
+      hobReference.clear();
+    }
+  }
+  const report::StaticReport report{modelFile.filename().string(), system, run.tables, run.modification, run.result,
+                                    run.naturalFrequencies, hobReference};
+  const fs::path folder = modelFolder(modelFile, "static", destination);
+  Outputs out;
+  out.document = report::staticJson(report);
+  out.summary = report::staticSummary(report);
+  if (request.samples) {
+    const optim::RobustEvaluation spread =
+        staticSpread(model, run, *request.samples, request.names.samples, request.threads);
+    out.document["samples"] = study::steSpreadJson(spread);
+    out.summary += study::steSpreadText(spread, io::summaryUnits(system.units));
+  }
+  out.document["run"] = modelRunJson(modelFile, folder, destination, request.threads);
+  out.files = report::staticCsvFiles(report, folder);
+  for (auto& chart : report::staticChartFiles(report, plots, folder)) out.files.push_back(std::move(chart));
+  return out;
+}
+
+HarrisRun runHarris(const io::LoadedModel& model, const HarrisRequest& request, const ProgressFn& progress,
+                    StopFlag stop) {
+  const GearSystem& system = model.system;
+  const std::string& name = request.names.torques;
+  if (request.torques.empty()) {
+    throw InputError(name + " = (none): empty list (expected at least one torque > 0 " +
+                     std::string(io::unitLabel(io::Quantity::Torque, system.units)) + ")");
+  }
+  HarrisRun c;
+  for (const double t : request.torques) c.torques.push_back(torqueArgument(name, t, system.units));
+  // The tables do not depend on torque; the modification may (conventional relief).
+  const MeshTables tables =
+      io::withModelErrors(model.tree, [&] { return buildMeshTables(system, buildGeometry(system)); });
+  for (std::size_t i = 0; i < c.torques.size(); ++i) {
+    checkTorqueArgument(name, request.torques[i], c.torques[i], model, tables);
+  }
+  for (const double torque : c.torques) {
+    if (stop != nullptr && stop->load()) break;
+    c.results.push_back(io::withModelErrors(model.tree, [&] {
+      return solveStatic(tables, resolveModification(system, tables, torque), torque);
+    }));
+    requireSound(c.results.back(), torqueText(torque, system.units));
+    if (progress) {
+      progress({"harris", static_cast<int>(c.results.size()), static_cast<int>(c.torques.size()), "torques", "", false});
+    }
+  }
+  c.interrupted = c.results.size() < c.torques.size();
+  return c;
+}
+
+Outputs harrisOutputs(const io::LoadedModel& model, const fs::path& modelFile, const HarrisRun& run,
+                      const HarrisRequest& request, const report::PlotSelection& plots,
+                      const Destination& destination) {
+  Outputs out;
+  out.interrupted = run.interrupted;
+  if (run.results.empty()) {
+    out.message = "interrupted before any torque was completed; nothing written\n";
+    return out;
+  }
+  const report::HarrisReport report{modelFile.filename().string(), model.system, run.results};
+  const fs::path folder = modelFolder(modelFile, "harris", destination);
+  out.document = report::harrisJson(report);
+  out.document["interrupted"] = run.interrupted;
+  out.document["run"] = modelRunJson(modelFile, folder, destination, request.threads);
+  out.files = report::harrisCsvFiles(report, folder);
+  for (auto& chart : report::harrisChartFiles(report, plots, folder)) out.files.push_back(std::move(chart));
+  out.summary = report::harrisSummary(report);
+  if (run.interrupted) {
+    out.summary += "\nINTERRUPTED: " + std::to_string(run.results.size()) + " of " +
+                   std::to_string(run.torques.size()) + " torques completed; the files hold those.\n";
+  }
+  return out;
+}
+
+}  // namespace gearopt::analysis

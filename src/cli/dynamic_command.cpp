@@ -1,0 +1,97 @@
+// `gearopt dynamic MODEL` and `gearopt sweep MODEL`: the steady state at one speed and a speed
+// survey (src/analysis/dynamic.hpp).
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "src/analysis/dynamic.hpp"
+#include "src/cli/commands.hpp"
+#include "src/cli/progress.hpp"
+
+namespace gearopt::cli {
+
+namespace {
+
+const char* const kTorqueHelp =
+    "Pinion torque (lb·in for english models, N·m for si and metric ones); default operating.torque";
+
+struct DynamicOptions {
+  ModelOptions model;
+  analysis::DynamicRequest request;
+};
+
+struct SweepOptions {
+  ModelOptions model;
+  analysis::SweepRequest request;
+  std::string factor = "manual";    // --factor manual|applied
+  std::optional<unsigned> threads;  // --threads N
+};
+
+}  // namespace
+
+Command dynamicCommand(CLI::App& app) {
+  auto o = std::make_shared<DynamicOptions>();
+  CLI::App* command = app.add_subcommand(
+      "dynamic", "Steady-state dynamic response at one speed (4-DOF torsional model): dynamic tooth loads and factor, "
+                 "dynamic transmission error, contact loss, dynamic fillet stress, friction, spectra");
+  addModelOptions(command, o->model, true);
+  command->add_option("--rpm", o->request.rpm, "Pinion speed (rpm); default operating.rpm_start")->type_name("R");
+  command->add_option("--torque", o->request.torque, kTorqueHelp);
+  command->add_flag("--strict", o->request.strict,
+                    "Exit with 3 (writing nothing) when the motion reaches no orbit of up to 8 mesh periods; without it "
+                    "such a speed is reported with its window statistics, flagged");
+  return {command, [o](Face& face) {
+            const analysis::Destination destination = o->model.delivery.destination();
+            const io::LoadedModel model = o->model.load();
+            // Before the long computation, so that a bad --plots name fails at once.
+            const report::PlotSelection plots = report::plotSelection(model.system, o->model.plots);
+            o->request.threads = face.threads;
+            const analysis::DynamicRun run = analysis::runDynamic(model, o->request);
+            return deliver(face, o->model.delivery,
+                           analysis::dynamicOutputs(model, o->model.model, run, o->request, plots, destination));
+          }};
+}
+
+Command sweepCommand(CLI::App& app) {
+  auto o = std::make_shared<SweepOptions>();
+  CLI::App* command = app.add_subcommand(
+      "sweep", "Speed survey: dynamic factor, peak tooth loads and contact loss from --from to --to by --step "
+               "(speeds computed in parallel on all cores)");
+  addModelOptions(command, o->model, true);
+  analysis::SweepRequest& r = o->request;
+  command->add_option("--from", r.from, "First pinion speed (rpm); default operating.rpm_start")->type_name("R1");
+  command->add_option("--to", r.to, "Last pinion speed (rpm); default operating.rpm_end")->type_name("R2");
+  command->add_option("--step", r.step, "Speed increment (rpm); default operating.rpm_step")->type_name("S");
+  command->add_option("--torque", r.torque, kTorqueHelp);
+  command->add_option("--samples", r.samples,
+                      "For a model with a fitted covariance (fit-profile --write-model): the dynamic factor's spread "
+                      "over N samples of it at each speed")
+      ->type_name("N");
+  command->add_flag("--strict", r.strict,
+                    "Exit with 3 (writing nothing) when any speed reaches no orbit of up to 8 mesh periods; without it "
+                    "those speeds are reported with their window statistics, flagged");
+  command->add_flag("!--no-refine", r.refine,
+                    "Do not add speeds around resonance speeds between the survey's speeds and around sharp peaks");
+  command->add_option("--factor", o->factor,
+                      "Which dynamic factor the survey chart shows: manual (max dynamic / max static tooth load, the "
+                      "manual's 1/Kv; default) or applied (max dynamic tooth load / transmitted load W)")
+      ->type_name("manual|applied");
+  addThreadsOption(command, o->threads);
+  return {command, [o](Face& face) {
+            const analysis::Destination destination = o->model.delivery.destination();
+            o->request.threads = o->threads.value_or(face.threads);
+            o->request.factor = report::parseSurveyFactor(o->factor, "--factor");
+            const io::LoadedModel model = o->model.load();
+            // Before the long computation, so that a bad --plots name fails at once.
+            const report::PlotSelection plots = report::plotSelection(model.system, o->model.plots);
+            const InterruptScope interrupt;
+            ProgressLine line(face.err, face.ranks.root() && progressWanted(o->model.delivery.quiet));
+            const analysis::SweepRun run = analysis::runSweep(model, o->request, progressOf(line, face), interrupt.flag());
+            line.clear();
+            return deliver(face, o->model.delivery,
+                           analysis::sweepOutputs(model, o->model.model, run, o->request, plots, destination), &interrupt);
+          },
+          true};
+}
+
+}  // namespace gearopt::cli

@@ -1,0 +1,146 @@
+#include "src/cli/face.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <mutex>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "models/errors.hpp"
+#include "src/cli/progress.hpp"
+#include "src/report/plots.hpp"
+
+namespace gearopt::cli {
+
+analysis::Destination Delivery::destination() const {
+  analysis::Destination d;
+  d.folder = out;
+  d.json = json;
+  return d;
+}
+
+io::LoadedModel ModelOptions::load() const {
+  io::LoadOptions load;
+  load.overrides = sets;
+  if (!mod.empty()) load.modFile = mod;
+  return io::loadModel(model, load);
+}
+
+void addModelOptions(CLI::App* command, ModelOptions& options, bool analysis) {
+  command->add_option("MODEL", options.model,
+                      "Gear-system model: a DANST-PC 50-line input file (any extension) or a YAML model "
+                      "(.yaml/.yml)")
+      ->required()
+      ->type_name("FILE");
+  command->add_option("--json", options.delivery.json,
+                      analysis ? "Write the results as JSON (SI units) to PATH; '-' = standard output, the summary then goes to "
+                                 "standard error"
+                               : "Write the validated model as JSON (SI units) to PATH; '-' = standard output, "
+                                 "the YAML then goes to standard error")
+      ->type_name("PATH");
+  command->add_option("--out", options.delivery.out,
+                      analysis ? "Folder for the CSV files and charts (default results/<model-stem>/" + command->get_name() + "/)"
+                               : "Also write <model-stem>.yaml into this folder")
+      ->type_name("DIR");
+  command->add_flag("--quiet", options.delivery.quiet, analysis ? "Do not print the summary" : "Do not print the YAML");
+  command->add_option("--set", options.sets,
+                      "Override a model value, in the model's units, e.g. --set pinion.teeth=30 or "
+                      "--set modification.pinion.start_roll_deg=25 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command->add_option("--mod", options.mod,
+                      "Digitised profile file (DANST-PC .MOD format) for the gears whose modification is "
+                      "digitised; default for a legacy model with Imod = 4: MODEL-STEM.MOD beside it")
+      ->type_name("FILE");
+  if (analysis) {
+    command->add_option("--plots", options.plots,
+                        "Charts to draw (PNG and SVG beside the CSV files, which are always written): all, none, "
+                        "or a comma-separated list of " + report::plotNamesText() +
+                            "; default: the model's plot codes (1 or 3 = draw, 0 or 2 = not)")
+        ->type_name("all|none|LIST");
+  }
+}
+
+void addDelivery(CLI::App* command, Delivery& delivery, const DeliveryHelp& help) {
+  command->add_option("--json", delivery.json, help.json)->type_name("PATH");
+  command->add_option("--out", delivery.out, help.out)->type_name("DIR");
+  command->add_flag("--quiet", delivery.quiet, help.quiet);
+}
+
+void addThreadsOption(CLI::App* command, std::optional<unsigned>& threads) {
+  command->add_option("--threads", threads,
+                      "Threads for the speeds (default: the CPUs this process may run on, or GEAROPT_THREADS); "
+                      "results do not depend on it")
+      ->check(CLI::Range(1u, 1024u))
+      ->type_name("N");
+}
+
+analysis::ProgressFn progressOf(ProgressLine& line, const Face& face) {
+  std::string marker;
+  if (const char* path = std::getenv("GEAROPT_STARTED_FILE"); path && *path) {
+    marker = face.ranks.size > 1 ? std::string(path) + "." + std::to_string(face.ranks.rank) : std::string(path);
+  }
+  if (!line.enabled() && marker.empty()) return {};
+  auto once = std::make_shared<std::once_flag>();
+  return [&line, marker, once](const analysis::Progress& p) {
+    if (!marker.empty()) {
+      std::call_once(*once, [&] {
+        const int fd = ::open(marker.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) ::close(fd);
+      });
+    }
+    line.show(p);
+  };
+}
+
+int deliver(Face& face, const Delivery& delivery, analysis::Outputs outputs, const InterruptScope* interrupt) {
+  int code = kOk;
+  if (outputs.interrupted) {
+    // No signal here: another MPI rank was signalled (a scheduler's SIGTERM).
+    code = interrupt && interrupt->interrupted() ? interrupt->exitCode() : kTerminated;
+    constexpr std::string_view kWord = "interrupted";
+    if (interrupt && interrupt->interrupted() && std::string_view(outputs.message).substr(0, kWord.size()) == kWord) {
+      outputs.message.replace(0, kWord.size(), interrupt->what());
+    }
+  }
+  if (!face.ranks.root()) return code;
+  if (outputs.document.is_null()) {
+    face.err << outputs.message;
+    return code;
+  }
+  const std::string jsonText = outputs.document.dump(2) + "\n";
+  const bool jsonToStdout = delivery.json == "-";
+  if (!delivery.json.empty() && !jsonToStdout) outputs.files.push_back({delivery.json, jsonText});
+  report::writeFiles(outputs.files);
+  if (!delivery.quiet) (jsonToStdout ? face.err : face.out) << outputs.summary;
+  if (jsonToStdout) face.out << jsonText;
+  // A document with a message: what was written and why it is partial (an interrupted report).
+  face.err << outputs.message;
+  return code;
+}
+
+int guarded(std::ostream& err, const std::string& command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& error) {
+    for (const auto& message : error.messages()) err << message << '\n';
+    return kBadInput;
+  } catch (const OutputError& error) {
+    err << error.what() << '\n';
+    return kBadInput;
+  } catch (const NumericalFailure& error) {
+    err << "numerical failure: " << error.what() << '\n';
+    return kNumericalFailure;
+  } catch (const parallel::BatchFailure& error) {
+    err << "gearopt " << command << ": " << error.what() << '\n';
+    return kInternalError;
+  } catch (const std::exception& error) {
+    err << "gearopt: internal error: " << error.what() << '\n';
+    return kInternalError;
+  }
+}
+
+}  // namespace gearopt::cli

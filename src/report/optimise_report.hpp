@@ -1,0 +1,54 @@
+// What `gearopt optimise` writes of a tip-relief search (docs/contract.md `optimise`): the JSON
+// document, history.csv (every evaluation, model units), the best design as a model, and the
+// summary; with a duty cycle or tolerances, the designs compared on the same samples.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/geometry.hpp"
+#include "optim/relief_search.hpp"
+#include "optim/robust_objective.hpp"
+#include "src/study/robust_designs.hpp"
+#include "src/study/study_config.hpp"
+
+namespace gearopt::report {
+
+// The designs of a duty-cycle or tolerance study (docs/contract.md `designs`), evaluated on the
+// same samples.
+struct DesignSet {
+  std::vector<std::string> keys;  // robust_optimum (with tolerances), nominal_optimum, model, unmodified
+  std::vector<Modification> modifications;
+  std::vector<bool> designed;     // the search chose the relief
+  std::vector<std::vector<study::OnBound>> onBound;
+  std::vector<optim::RobustEvaluation> evaluations;
+};
+
+// "robust optimum", "nominal optimum", "model's relief", "unmodified".
+std::string designTitle(const std::string& key);
+
+struct OptimiseReport {
+  const study::Study& study;  // its bounds resolved
+  const MeshGeometry& geometry;
+  const Modification& fixed;  // the model's own modification (gears not designed keep it)
+  const optim::ReliefStudyResult& result;
+  double baseline = 0.0;      // the objective of the model's own modification
+  double unmodified = 0.0;    // and of none
+  const DesignSet& designs;   // empty without a duty cycle or tolerances
+  bool interrupted = false;
+};
+
+// Everything but "run".
+nlohmann::ordered_json optimiseJson(const OptimiseReport& report);
+
+// history.csv: every evaluation of every run, model units.
+std::string historyCsv(const OptimiseReport& report);
+
+// The runs, the best design (and whether it sits on a bound), the baselines and, with a duty
+// cycle or tolerances, the designs table; files in `folder`.
+std::string optimiseSummary(const OptimiseReport& report, const std::filesystem::path& folder);
+
+}  // namespace gearopt::report
