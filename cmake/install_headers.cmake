@@ -5,6 +5,8 @@
 # headers only under gearopt/: src/api/gearopt.hpp → <gearopt/gearopt.hpp>, models/x.hpp →
 # <gearopt/models/x.hpp>, src/analysis/x.hpp → <gearopt/analysis/x.hpp>. Run by `cmake --install`
 # (install(SCRIPT) in CMakeLists.txt, after install(CODE) has set the three variables).
+cmake_policy(PUSH)
+cmake_policy(VERSION 3.20)
 
 # The installed path of a source header, relative to include/gearopt.
 function(gearopt_installed_name source out)
@@ -42,3 +44,4 @@ while(pending)
   file(WRITE "${destination}/${name}" "${text}")
   list(APPEND CMAKE_INSTALL_MANIFEST_FILES "${destination}/${name}")
 endwhile()
+cmake_policy(POP)

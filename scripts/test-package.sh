@@ -36,7 +36,7 @@ fi
 # The example builds as a user's program would on a machine without CLI11: find_package(CLI11)
 # is disabled, so a package that still needed it would fail here.
 cmake -S examples/cpp -B "$prefix/example-build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON >/dev/null
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON --no-warn-unused-cli >/dev/null
 cmake --build "$prefix/example-build" >/dev/null
 example=$("$prefix/example-build/ste_ptp" configs/gears/TEST-1.yaml)
 cli=$(build/gearopt static configs/gears/TEST-1.yaml --json - --quiet --out "$prefix/static" |
