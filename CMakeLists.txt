@@ -199,7 +199,10 @@ if(GEAROPT_BUILD_TESTS)
     GEAROPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(gearopt_tests gearopt)
   include(GoogleTest)
-  gtest_discover_tests(gearopt_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # Every test ends within 10 minutes or fails: the slowest takes under a minute on a loaded 2-core
+  # machine and a few under the sanitizers; a hung one must not wait for CI's limit.
+  gtest_discover_tests(gearopt_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
 endif()
 
 if(GEAROPT_BUILD_BENCH)

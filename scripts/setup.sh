@@ -15,6 +15,7 @@ if [ "${1:-}" = "--test" ]; then
              libpng-dev libexpat1-dev    # the chart tests decode the PNGs and parse the SVGs
              chromium                    # headless, for the report's browser test
              python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
+             python3-pytest-timeout      # every Python test ends within its limit or fails
              libopenmpi-dev openmpi-bin)  # the test build has MPI; its tests run mpirun -n 2
 fi
 missing=()

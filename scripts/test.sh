@@ -4,7 +4,8 @@
 # benchmarks, the Python module; with MPI, which outside mpirun runs as one process and whose
 # tests run `mpirun -n 2`), then runs
 #   1. the C++ tests through ctest,
-#   2. the Python module's tests (pytest, tests/python/) with Debian's python3,
+#   2. the Python module's tests (pytest, tests/python/) with Debian's python3, each within its
+#      time limit (pytest-timeout) and the whole run within 20 minutes,
 #   3. the installed package: cmake --install into a temporary prefix, examples/cpp/ built
 #      against it (scripts/test-package.sh),
 #   4. the Python example (examples/python/), headless, into results/python-example/.
@@ -27,7 +28,9 @@ build() {
 }
 step build build
 step ctest ctest --test-dir build --output-on-failure -j"$(nproc)"
-step pytest env PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider tests/python
+# Each Python test has a limit of its own (tests/python/pytest.ini); the whole run has one too.
+step pytest timeout --kill-after=30 1200 env PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider \
+  tests/python
 step package bash scripts/test-package.sh
 step python-example env PYTHONPATH="$PWD/build/python" MPLBACKEND=Agg "$python" examples/python/harris_and_sweep.py
 printf 'test: %s\n' "${times[@]}"

@@ -116,6 +116,11 @@ analysis::ProgressFn progressOf(const Progress& progress) {
   return [progress](const analysis::Progress& p) { progress(p.stage, p.done, p.total); };
 }
 
+analysis::ProgressFn counted(const SweepProgress& progress) {
+  if (!progress) return {};
+  return [progress](const analysis::Progress& p) { progress(p.done, p.total); };
+}
+
 const analysis::ArgumentNames kNames = analysis::ArgumentNames::functions();
 
 }  // namespace
@@ -174,8 +179,9 @@ Document staticDocument(const Model& model, const StaticRun& run) {
                              run.naturalFrequencies, noHobReference});
 }
 
-HarrisRun runHarris(const Model& model, const std::vector<double>& torques, StopFlag stop) {
-  return analysis::runHarris(loadedOf(model), {torques, 0, kNames}, {}, stop);
+HarrisRun runHarris(const Model& model, const std::vector<double>& torques, StopFlag stop,
+                    const SweepProgress& progress) {
+  return analysis::runHarris(loadedOf(model), {torques, 0, kNames}, counted(progress), stop);
 }
 
 Document harrisDocument(const Model& model, const HarrisRun& run) {
@@ -204,10 +210,7 @@ SweepRun runSweep(const Model& model, const SweepRange& range, std::optional<dou
   request.refine = settings.refine;
   request.threads = settings.threads;
   request.names = kNames;
-  const analysis::ProgressFn speeds =
-      progress ? analysis::ProgressFn([&progress](const analysis::Progress& p) { progress(p.done, p.total); })
-               : analysis::ProgressFn{};
-  return analysis::runSweep(loadedOf(model), request, speeds, stop);
+  return analysis::runSweep(loadedOf(model), request, counted(progress), stop);
 }
 
 Document sweepSamples(const Model& model, const SweepRun& run, int samples, unsigned threads) {

@@ -94,7 +94,8 @@ Model loadModelTree(const nlohmann::json& tree, const std::string& source = "<di
 // under way finish and the result holds what was completed, marked "interrupted" — what the
 // command line does on Ctrl-C.
 using StopFlag = const std::atomic<bool>*;
-// Called after each speed of a sweep, from its worker threads (serialised).
+// Called after each speed of a sweep (each torque of a Harris map), from its worker threads
+// (serialised).
 using SweepProgress = std::function<void(int done, int total)>;
 // Called as a study advances (from its worker threads, serialised): the stage ("static search",
 // "dynamic search", …; empty for optimise's one search), what is done (evaluations, speeds) and of
@@ -120,8 +121,9 @@ Document staticSamples(const Model& model, const StaticRun& run, int samples, un
 Document staticDocument(const Model& model, const StaticRun& run);
 
 // `gearopt harris MODEL --torques T1,T2,…` (model units). `stop` ends it between torques with the
-// completed ones, as SIGINT/SIGTERM does on the command line.
-HarrisRun runHarris(const Model& model, const std::vector<double>& torques, StopFlag stop = nullptr);
+// completed ones, as SIGINT/SIGTERM does on the command line; `progress` after each torque.
+HarrisRun runHarris(const Model& model, const std::vector<double>& torques, StopFlag stop = nullptr,
+                    const SweepProgress& progress = {});
 // With "interrupted", as the command line writes it.
 Document harrisDocument(const Model& model, const HarrisRun& run);
 

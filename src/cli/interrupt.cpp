@@ -26,7 +26,10 @@ InterruptScope::InterruptScope() {
   gSignal = 0;
   struct sigaction action {};
   action.sa_handler = onSignal;
+  // Neither signal interrupts the handler of the other: the first that comes names the code.
   sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);
+  sigaddset(&action.sa_mask, SIGTERM);
   action.sa_flags = 0;
   sigaction(SIGINT, &action, &previousInt_);
   sigaction(SIGTERM, &action, &previousTerm_);

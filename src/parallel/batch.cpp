@@ -192,7 +192,7 @@ std::vector<std::optional<std::string>> runBatch(std::size_t count, const std::f
         std::lock_guard<std::mutex> lock(mutex);
         local[i] = std::move(result);
         ++done;
-        if (options.progress && r.root()) options.progress(done, static_cast<int>(mine));
+        if (options.progress) options.progress(done, static_cast<int>(mine));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();

@@ -67,7 +67,7 @@ class BatchFailure : public std::runtime_error {
 
 struct BatchOptions {
   unsigned threads = 0;  // per rank; 0 = defaultThreadCount()
-  // Called on rank 0 after each of its items (serialised): its own items done and its count.
+  // Called on each rank after each of its items (serialised): its own items done and its count.
   std::function<void(int done, int total)> progress;
   // When it becomes true no further item is started (items under way finish).
   const std::atomic<bool>* stop = nullptr;

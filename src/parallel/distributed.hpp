@@ -17,8 +17,8 @@
 
 namespace gearopt::parallel {
 
-// As refinedSweep (refine) or sweepDynamic (not), `threads` per rank; `progress` counts rank 0's
-// chunks of each batch.
+// As refinedSweep (refine) or sweepDynamic (not), `threads` per rank; `progress` counts each rank's
+// own chunks of each batch.
 std::vector<DynamicResult> distributedSweep(const DriveTrain& drive, const DynamicMesh& mesh,
                                             const std::vector<double>& rpms, bool refine, unsigned threads,
                                             const std::function<void(int done, int total)>& progress,

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -45,6 +47,30 @@ void translateException(std::exception_ptr error) {
   }
 }
 
+// With GEAROPT_STARTED_FILE=PATH in the environment, PATH is created at a computation's first
+// progress (its stop flag already watched): what the Ctrl-C tests wait for before they interrupt,
+// instead of sleeping (docs/testing.md). Empty otherwise.
+std::function<void()> startedMarker() {
+  const char* path = std::getenv("GEAROPT_STARTED_FILE");
+  if (path == nullptr || *path == '\0') return {};
+  auto made = std::make_shared<std::atomic<bool>>(false);
+  return [file = std::string(path), made] {
+    if (!made->exchange(true)) std::ofstream(file).close();
+  };
+}
+
+api::SweepProgress countedMarker() {
+  auto marker = startedMarker();
+  if (!marker) return {};
+  return [marker](int, int) { marker(); };
+}
+
+api::Progress studyMarker() {
+  auto marker = startedMarker();
+  if (!marker) return {};
+  return [marker](const std::string&, int, int) { marker(); };
+}
+
 // gearopt.Interrupted (a KeyboardInterrupt) with what was completed as its `result`.
 [[noreturn]] void raiseInterrupted(const std::string& message, py::object result) {
   py::object exception = py::reinterpret_steal<py::object>(PyObject_CallFunction(gInterrupted, "s", message.c_str()));
@@ -55,10 +81,12 @@ void translateException(std::exception_ptr error) {
 
 // Runs `compute(stop)` on a worker thread with the GIL released. Python's own SIGINT handler
 // stays in place: it only marks the signal, and this thread (Python's main thread) runs it every
-// 50 ms through PyErr_CheckSignals; a KeyboardInterrupt then sets `stop`, which the computation
-// polls as the command line's Ctrl-C flag (the speeds or evaluations under way finish). Returns
-// the result and whether a KeyboardInterrupt arrived; another exception a handler raised is
-// raised again once the worker is done.
+// 20 ms through PyErr_CheckSignals; a KeyboardInterrupt then sets `stop`, which the computation
+// polls as the command line's Ctrl-C flag (the speeds or evaluations under way finish). Each call
+// has its own flag, so nothing of one call's interrupt reaches the next. A further signal during
+// the same call stays marked and is raised by Python once the call has returned. Returns the
+// result and whether a KeyboardInterrupt arrived; another exception a handler raised (e.g. a test
+// timeout) stops the computation too and is raised again once the worker is done.
 template <typename F>
 auto watched(F&& compute, bool& interrupted) -> decltype(compute(nullptr)) {
   using Result = decltype(compute(nullptr));
@@ -86,7 +114,7 @@ auto watched(F&& compute, bool& interrupted) -> decltype(compute(nullptr)) {
       {
         py::gil_scoped_release release;
         std::unique_lock<std::mutex> lock(mutex);
-        over = finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; });
+        over = finished.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; });
       }
       if (over) break;
       if (!pending && PyErr_CheckSignals() != 0) {
@@ -110,8 +138,8 @@ auto watched(F&& compute, bool& interrupted) -> decltype(compute(nullptr)) {
   return std::move(*result);
 }
 
-// The document of a computation that cannot stop early (static, harris, dynamic): a Ctrl-C
-// during it raises Interrupted once it is done, with the complete result.
+// The document of a computation that cannot stop early (static, dynamic): a Ctrl-C during it
+// raises Interrupted once it is done, with the complete result.
 template <typename F>
 py::object document(F&& compute) {
   const auto start = std::chrono::steady_clock::now();
@@ -255,9 +283,25 @@ PYBIND11_MODULE(gearopt, m) {
       .def(
           "harris",
           [](const api::Model& model, const std::vector<double>& torques) {
-            return document([&] { return api::harrisDocument(model, api::runHarris(model, torques)); });
+            const auto start = std::chrono::steady_clock::now();
+            bool interrupted = false;
+            const api::HarrisRun run = watched(
+                [&](api::StopFlag stop) { return api::runHarris(model, torques, stop, countedMarker()); }, interrupted);
+            if (run.results.empty()) raiseInterrupted("interrupted before the first torque was complete", py::none());
+            api::Document json = api::harrisDocument(model, run);
+            api::Document record;
+            record["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            record.update(api::buildInfo());
+            json["run"] = record;
+            py::object result = python::toPython(json);
+            if (interrupted) {
+              raiseInterrupted("interrupted: " + std::to_string(run.results.size()) + " torques completed", result);
+            }
+            return result;
           },
-          py::arg("torques"), "PTP STE and STE curves for a family of torques (`gearopt harris`), model units.")
+          py::arg("torques"),
+          "PTP STE and STE curves for a family of torques (`gearopt harris`), model units. Ctrl-C stops it between "
+          "torques: gearopt.Interrupted is raised with the completed torques as its `result`.")
       .def(
           "dynamic",
           [](const api::Model& model, std::optional<double> rpm, std::optional<double> torque, bool strict) {
@@ -277,7 +321,8 @@ PYBIND11_MODULE(gearopt, m) {
             api::Document json = watched(
                 [&](api::StopFlag stop) {
                   const api::SweepRun run =
-                      api::runSweep(model, {from, to, step}, torque, {}, stop, api::SweepSettings{strict, refine, gThreads});
+                      api::runSweep(model, {from, to, step}, torque, countedMarker(), stop,
+                                    api::SweepSettings{strict, refine, gThreads});
                   api::Document doc = api::sweepDocument(model, run);
                   // As the command line: the spread only of a sweep that ran to its end.
                   if (samples && !run.interrupted) doc["samples"] = api::sweepSamples(model, run, *samples, gThreads);
@@ -325,7 +370,7 @@ PYBIND11_MODULE(gearopt, m) {
                                    std::optional<int> maxEvaluations, std::optional<long long> seed) {
     const api::StudySource source = studySource(studyArg);
     const api::StudyOptions options{algorithm, objective, maxEvaluations, seed, gThreads};
-    return studyCall([&](api::StopFlag stop) { return api::optimise(source, options, out, stop); }, out,
+    return studyCall([&](api::StopFlag stop) { return api::optimise(source, options, out, stop, studyMarker()); }, out,
                  "the first evaluation");
   };
   const char* optimiseDoc =
@@ -346,7 +391,8 @@ PYBIND11_MODULE(gearopt, m) {
         options.maxEvaluations = maxEvaluations;
         options.seed = seed;
         options.threads = gThreads;
-        return studyCall([&](api::StopFlag stop) { return api::report(source, options, out, stop); }, out, "the report");
+        return studyCall([&](api::StopFlag stop) { return api::report(source, options, out, stop, studyMarker()); },
+                         out, "the report");
       },
       py::arg("study"), py::arg("out") = py::none(), py::arg("max_evals") = py::none(), py::arg("seed") = py::none(),
       "The static-vs-dynamic comparison of a study (`gearopt report`); with `out`, writes the report there.");

@@ -8,7 +8,7 @@ import pathlib
 import shutil
 import signal
 import subprocess
-import threading
+import sys
 import time
 
 import numpy as np
@@ -237,66 +237,115 @@ def test_samples_of_a_fitted_covariance_are_the_command_lines(scratch):
         gearopt.load(GEARS / "TEST-1.yaml").static(samples=8)
 
 
-def test_ctrl_c_stops_a_long_sweep_within_a_second_with_the_completed_speeds():
-    model = gearopt.load(GEARS / "TEST-1.yaml")
+CHILD = pathlib.Path(__file__).resolve().parent / "interrupt_child.py"
+
+
+def interrupted_child(kind, folder, after=0.0):
+    """Runs interrupt_child.py once KIND in a session of its own (the signal never reaches pytest),
+    sends it SIGINT once its computation is under way (the started marker, GEAROPT_STARTED_FILE,
+    plus `after` seconds) and returns the child's report and how long after the signal the call
+    returned. Every wait has a limit; a child still running at it is killed and the test fails."""
+    started = folder / "started"
+    env = {**os.environ, "GEAROPT_STARTED_FILE": str(started), "GEAROPT_REPORT_OUT": str(folder / "report")}
+    child = subprocess.Popen([sys.executable, str(CHILD), "once", kind], cwd=folder, env=env, text=True,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not started.exists():
+            assert child.poll() is None, f"the child ended before computing: {child.stderr.read()}"
+            assert time.monotonic() < deadline, "the child did not start computing within 120 s"
+            time.sleep(0.01)
+        time.sleep(after)
+        sent = time.monotonic()
+        os.kill(child.pid, signal.SIGINT)
+        out, err = child.communicate(timeout=120)
+    finally:
+        if child.poll() is None:
+            os.killpg(child.pid, signal.SIGKILL)
+            child.wait()
+    assert child.returncode == 0, err
+    line = json.loads(out.splitlines()[-1])
+    return line, line["returned"] - sent
+
+
+def test_ctrl_c_stops_a_long_sweep_within_a_second_with_the_completed_speeds(tmp_path):
     # 19 001 speeds: warm-started steady states take about 0.5 ms each, so an idle machine needs
-    # some 10 s for them (3801 speeds finished within the 2 s and the signal met the refinement).
+    # some 10 s for them; the signal comes once the first ones are done.
     speeds = np.arange(1000.0, 20000.0 + 1, 1.0)
-    sent = []
-
-    def interrupt():
-        sent.append(time.monotonic())
-        os.kill(os.getpid(), signal.SIGINT)
-
-    timer = threading.Timer(2.0, interrupt)
-    timer.start()
-    with pytest.raises(KeyboardInterrupt) as error:
-        model.sweep(1000, 20000, 1)
-    returned = time.monotonic()
-    timer.join()
-    assert isinstance(error.value, gearopt.Interrupted)
-    elapsed = returned - sent[0]
+    line, elapsed = interrupted_child("sweep", tmp_path)
+    assert line["outcome"] == "interrupted", line["outcome"]
     assert elapsed < 1.0, f"returned {elapsed:.2f} s after SIGINT"
-    partial = error.value.result
+    partial = line["result"]
     assert partial["interrupted"] is True
     done = len(partial["rpm"])
     assert 0 < done < len(speeds)
     # The completed speeds are the first ones, in order, and each is the full solution.
     assert np.array_equal(partial["rpm"], speeds[:done])
-    assert np.all(partial["dynamic_factor"] > 0)
+    assert np.all(np.array(partial["dynamic_factor"]) > 0)
     # Nothing stays interrupted: the next call runs normally.
-    assert model.sweep(3000, 3000, 1)["interrupted"] is False
+    assert line["next_interrupted"] is False
 
 
-def interrupted_after(seconds, call):
-    """Runs call(), sending SIGINT to this process after `seconds`; returns the Interrupted
-    exception and how long after the signal the call returned."""
-    sent = []
-
-    def interrupt():
-        sent.append(time.monotonic())
-        os.kill(os.getpid(), signal.SIGINT)
-
-    timer = threading.Timer(seconds, interrupt)
-    timer.start()
-    with pytest.raises(gearopt.Interrupted) as error:
-        call()
-    returned = time.monotonic()
-    timer.join()
-    return error.value, returned - sent[0]
-
-
-def test_ctrl_c_stops_an_optimisation_with_the_best_design_so_far():
-    # ESCH runs its whole budget (it has no tolerance test): 10 million evaluations are hours.
-    error, elapsed = interrupted_after(
-        2.0, lambda: gearopt.optimise(STUDIES / "TEST-1-static.yaml", algorithm="esch", max_evals=10_000_000))
-    assert isinstance(error, KeyboardInterrupt)
+def test_ctrl_c_stops_an_optimisation_with_the_best_design_so_far(tmp_path):
+    # ESCH runs its whole budget (it has no tolerance test): 10 million evaluations are hours. The
+    # signal comes half a second into the search, so that its best design has had some evaluations.
+    line, elapsed = interrupted_child("optimise", tmp_path, after=0.5)
+    assert line["outcome"] == "interrupted", line["outcome"]
     assert elapsed < 1.0, f"returned {elapsed:.2f} s after SIGINT"
-    partial = error.result
+    partial = line["result"]
     assert partial["interrupted"] is True
     assert 0 < partial["evaluations"] < 3 * 10_000_000
     # The best design so far beats no relief at all (TEST-1 unmodified: about 2.4× the optimum).
     assert partial["best"]["value"] < partial["unmodified"]["value"]
+
+
+def test_ctrl_c_stops_a_report_with_what_was_completed(tmp_path):
+    # As the command line: the running stage stops, and only summary.json is written, with what
+    # was completed (the report page of half-searched designs would be no report).
+    line, elapsed = interrupted_child("report", tmp_path)
+    assert line["outcome"] == "interrupted", line["outcome"]
+    assert elapsed < 1.0, f"returned {elapsed:.2f} s after SIGINT"
+    partial = line["result"]
+    assert partial["interrupted"] is True
+    # The signal comes once the static search is under way; on a loaded machine it may meet a
+    # later search stage.
+    assert partial["stage"] in ("static search", "dynamic search", "dynamic tie-break")
+    assert json.loads((tmp_path / "report" / "summary.json").read_text())["interrupted"] is True
+    assert not (tmp_path / "report" / "report.html").exists()
+
+
+def test_ctrl_c_at_random_moments_stops_50_consecutive_calls_of_each_kind(tmp_path, record_property):
+    """The interrupt is never lost: 50 consecutive sweeps, optimisations and reports in one
+    process, each interrupted at a random moment of its first 50 ms (seeded), each raises
+    gearopt.Interrupted within a second of the signal (or KeyboardInterrupt when the signal came
+    before the call had started), none runs to its end, and the next call is unaffected."""
+    calls, delay = 50, 0.05
+    kinds = {"sweep": 1, "optimise": 2, "report": 3}  # their seeds
+    children = {kind: subprocess.Popen([sys.executable, str(CHILD), "stress", kind, str(calls), str(delay), str(seed)],
+                                       cwd=tmp_path, text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                       start_new_session=True)
+                for kind, seed in kinds.items()}
+    reports = {}
+    try:
+        for kind, child in children.items():
+            reports[kind] = child.communicate(timeout=240)
+    finally:
+        for child in children.values():
+            if child.poll() is None:
+                os.killpg(child.pid, signal.SIGKILL)
+                child.wait()
+    for kind, (out, err) in reports.items():
+        assert children[kind].returncode == 0, err
+        lines = [json.loads(line) for line in out.splitlines()]
+        assert len(lines) == calls, err
+        outcomes = [line["outcome"] for line in lines]
+        assert set(outcomes) <= {"interrupted", "before the call"}, outcomes
+        latency = max(line["returned"] - line["sent"] for line in lines if line["outcome"] == "interrupted")
+        assert latency < 1.0, f"{kind}: a call returned {latency:.2f} s after its SIGINT"
+        assert not any(line.get("raised_after_the_call") for line in lines)
+        record_property(f"{kind}_interrupted", outcomes.count("interrupted"))
+        record_property(f"{kind}_before_the_call", outcomes.count("before the call"))
+        record_property(f"{kind}_max_latency_s", round(latency, 3))
 
 
 def test_optimise_is_the_command_line_and_a_dict_study_is_the_file(scratch):
@@ -330,20 +379,6 @@ def test_report_is_the_command_line(scratch):
     assert (scratch / "report" / "report.html").is_file()
     assert result["run"]["report_html"] == str(scratch / "report" / "report.html")
     assert not (scratch / "results").exists()
-
-
-def test_ctrl_c_stops_a_report_with_what_was_completed(scratch):
-    # As the command line: the running stage stops, and only summary.json is written, with what
-    # was completed (the report page of half-searched designs would be no report).
-    error, elapsed = interrupted_after(0.5, lambda: gearopt.report(STUDIES / "TEST-1-report.yaml", out="report"))
-    assert elapsed < 1.0, f"returned {elapsed:.2f} s after SIGINT"
-    partial = error.result
-    assert partial["interrupted"] is True
-    # The static search takes 0.2 to 1.5 s here (more or less with the machine's load), so the
-    # signal may come in any of the report's three search stages.
-    assert partial["stage"] in ("static search", "dynamic search", "dynamic tie-break")
-    assert json.loads((scratch / "report" / "summary.json").read_text())["interrupted"] is True
-    assert not (scratch / "report" / "report.html").exists()
 
 
 def test_fit_profile_is_the_command_line(scratch):

@@ -4,17 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "tests/src/child_process.hpp"
 #include "tests/src/test_support.hpp"
 
 namespace gearopt {
@@ -22,28 +19,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Starts gearopt in `cwd` with stdout/stderr to files, sends `signal` after `delay`, returns the
-// exit code.
-int runAndInterrupt(const std::vector<std::string>& args, const fs::path& cwd, std::chrono::milliseconds delay,
-                    int signal = SIGINT) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(cwd.c_str()) != 0) _exit(127);
-    if (!freopen("stdout.txt", "w", stdout) || !freopen("stderr.txt", "w", stderr)) _exit(127);
-    std::vector<char*> argv;
-    std::string binary = GEAROPT_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
+// Starts gearopt in `cwd` with stdout/stderr to files, sends `signal` once the computation is under
+// way (its started marker exists), returns the exit code; fails the test instead of waiting
+// without a limit.
+int runAndInterrupt(const std::vector<std::string>& args, const fs::path& cwd, int signal = SIGINT) {
+  std::vector<std::string> argv{GEAROPT_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  testing::ChildProcess child(argv, cwd, cwd / "started");
+  if (!child.waitForFiles({cwd / "started"}, testing::kStartLimit)) {
+    ADD_FAILURE() << "gearopt ended or did not start computing within " << testing::kStartLimit.count()
+                  << " s: " << testing::readFile(cwd / "stderr.txt");
+    return -2;
   }
-  std::this_thread::sleep_for(delay);
-  kill(pid, signal);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  child.signal(signal);
+  const std::optional<int> code = child.wait(testing::kEndLimit);
+  if (!code) ADD_FAILURE() << "gearopt did not end within " << testing::kEndLimit.count() << " s of the signal";
+  return code.value_or(-2);
 }
 
 bool hasTemporaries(const fs::path& dir) {
@@ -58,7 +49,7 @@ TEST(Interrupt, SweepWritesTheCompletedSpeedsAndExits130) {
   // 13 901 speeds: far more than completes before the signal.
   const int code = runAndInterrupt({"sweep", testing::casePath("TEST-1.IN").string(), "--from", "100", "--to", "14000",
                                     "--step", "1", "--json", "out.json", "--out", "out", "--quiet"},
-                                   dir.path(), std::chrono::milliseconds(1500));
+                                   dir.path());
   ASSERT_EQ(code, 130) << testing::readFile(dir / "stderr.txt");
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir / "out.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());
@@ -78,15 +69,10 @@ TEST(Interrupt, OptimiseWritesTheBestSoFarAndExits130) {
   testing::writeFile(dir / "study.yaml", "model: " + testing::casePath("TEST-1.yaml").string() +
                                              "\nobjective: dynamic-factor\nspeed_band: {from: 6000, to: 10000, step: 250}\n"
                                              "search: {algorithm: crs2-lm+bobyqa, max_evaluations: 100000}\n");
-  // The signal must arrive once the search is under way: a run stopped during the baseline
-  // evaluation has evaluated no design and writes nothing (also exit 130). On a loaded machine or
-  // under the sanitizers the baseline can take longer than the first delay, so wait longer.
-  int code = -1;
-  for (const int delay : {2500, 8000, 20000}) {
-    code = runAndInterrupt({"optimise", "study.yaml", "--json", "out.json", "--out", "out", "--quiet"}, dir.path(),
-                           std::chrono::milliseconds(delay));
-    if (code != 130 || fs::exists(dir / "out.json")) break;
-  }
+  // The signal arrives once the search is under way (the started marker comes with its first
+  // evaluation): a run stopped during the baseline evaluation would have evaluated no design.
+  const int code =
+      runAndInterrupt({"optimise", "study.yaml", "--json", "out.json", "--out", "out", "--quiet"}, dir.path());
   ASSERT_EQ(code, 130) << testing::readFile(dir / "stderr.txt");
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir / "out.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());
@@ -102,7 +88,7 @@ TEST(Interrupt, SweepTerminatedWritesTheCompletedSpeedsAndExits143) {
   testing::ScratchDir dir;
   const int code = runAndInterrupt({"sweep", testing::casePath("TEST-1.IN").string(), "--from", "100", "--to", "14000",
                                     "--step", "1", "--json", "out.json", "--out", "out", "--quiet"},
-                                   dir.path(), std::chrono::milliseconds(1500), SIGTERM);
+                                   dir.path(), SIGTERM);
   ASSERT_EQ(code, 143) << testing::readFile(dir / "stderr.txt");
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir / "out.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());
@@ -124,14 +110,13 @@ TEST(Interrupt, ReportTerminatedWritesWhatItCompletedAndExits143) {
                                              "\nspeed_band: {from: 6000, to: 10000, step: 250}\n"
                                              "design: {shapes: all}\n"
                                              "search: {max_evaluations: 100000}\n");
-  const int code = runAndInterrupt({"report", "study.yaml", "--out", "out", "--quiet"}, dir.path(),
-                                   std::chrono::milliseconds(1500), SIGTERM);
+  const int code = runAndInterrupt({"report", "study.yaml", "--out", "out", "--quiet"}, dir.path(), SIGTERM);
   ASSERT_EQ(code, 143) << testing::readFile(dir / "stderr.txt");
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir / "out" / "summary.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());
-  // Where 1.5 s ends depends on the machine's load: the static search (thousands of evaluations)
-  // or the dynamic search or its tie-break after it. Either way the summary names the stage the signal stopped and
-  // holds what the stages before it and that stage completed.
+  // The signal comes once the static search is under way; however far it gets on a loaded machine
+  // (the dynamic search, its tie-break), the summary names the stage the signal stopped and holds
+  // what the stages before it and that stage completed.
   const std::string stage = j["stage"].get<std::string>();
   ASSERT_TRUE(stage == "static search" || stage == "dynamic search" || stage == "dynamic tie-break")
       << stage;
@@ -148,7 +133,7 @@ TEST(Interrupt, HarrisWritesTheCompletedTorquesAndExits130) {
   for (int i = 1; i <= 20000; ++i) torques += (i > 1 ? "," : "") + std::to_string(100 + i % 900);
   const int code = runAndInterrupt({"harris", testing::casePath("TEST-1.IN").string(), "--torques", torques,
                                     "--json", "out.json", "--out", "out", "--quiet", "--plots", "none"},
-                                   dir.path(), std::chrono::milliseconds(1500));
+                                   dir.path());
   ASSERT_EQ(code, 130) << testing::readFile(dir / "stderr.txt");
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir / "out.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());

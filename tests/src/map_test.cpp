@@ -21,6 +21,7 @@
 #include "src/parallel/batch.hpp"
 #include "src/report/plots_map.hpp"
 #include "tests/src/png_image.hpp"
+#include "tests/src/child_process.hpp"
 #include "tests/src/test_support.hpp"
 
 namespace gearopt {
@@ -287,20 +288,16 @@ TEST(MapCli, SigtermLeavesACompleteFlaggedPartialMap) {
   testing::ScratchDir dir;
   testing::writeFile(dir / "study.yaml", studyText("{keys: [pinion.outside_diameter, gear.outside_diameter], from: 3.7, to: 3.88, points: 40}",
                                                    "{speed: {from: 1000, to: 14000, step: 50}}", "[dynamic_load_factor]"));
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(dir.path().c_str()) != 0) _exit(127);
-    if (!freopen("stderr.txt", "w", stderr) || !freopen("stdout.txt", "w", stdout)) _exit(127);
-    execl(GEAROPT_BINARY, GEAROPT_BINARY, "map", "study.yaml", "--out", "out", "--json", "out.json", "--plots", "none",
-          "--quiet", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 143) << testing::readFile(dir / "stderr.txt");
+  // SIGTERM once the map is under way (its first point done: the started marker), never a wait
+  // without a limit.
+  testing::ChildProcess child({GEAROPT_BINARY, "map", "study.yaml", "--out", "out", "--json", "out.json", "--plots",
+                               "none", "--quiet"},
+                              dir.path(), dir / "started");
+  ASSERT_TRUE(child.waitForFiles({dir / "started"}, testing::kStartLimit)) << testing::readFile(dir / "stderr.txt");
+  child.signal(SIGTERM);
+  const std::optional<int> code = child.wait(testing::kEndLimit);
+  ASSERT_TRUE(code.has_value()) << "gearopt map did not end within " << testing::kEndLimit.count() << " s of SIGTERM";
+  ASSERT_EQ(*code, 143) << testing::readFile(dir / "stderr.txt");
   const json m = json::parse(testing::readFile(dir / "out.json"));
   EXPECT_TRUE(m["interrupted"].get<bool>());
   std::size_t done = 0, missing = 0;

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/src/child_process.hpp"
 #include "tests/src/test_support.hpp"
 
 namespace gearopt {
@@ -223,28 +224,20 @@ TEST(Mpi, SigtermToTheRanksLeavesACompleteFlaggedPartialMap) {
   study.replace(study.find("values: [3.70, 3.78, 3.86, 3.93]"), 32, "from: 3.7, to: 3.88, points: 40");
   study.replace(study.find("from: 7000, to: 9000, step: 100"), 31, "from: 1000, to: 14000, step: 50");
   testing::writeFile(dir / "study.yaml", study);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(dir.path().c_str()) != 0) _exit(127);
-    if (!freopen("stderr.txt", "w", stderr) || !freopen("stdout.txt", "w", stdout)) _exit(127);
-    execl(GEAROPT_MPIEXEC, GEAROPT_MPIEXEC, "-n", "2", "--allow-run-as-root", "--oversubscribe", GEAROPT_BINARY, "map",
-          "study.yaml", "--out", "out", "--json", "out.json", "--quiet", "--threads", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Long enough for both ranks to be computing (their handlers installed) on a loaded machine;
-  // the map needs some 16 CPU seconds.
-  std::vector<pid_t> ranks;
-  for (int wait = 0; wait < 100 && ranks.size() < 2; ++wait) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ranks = childrenOf(pid);
-  }
+  // SIGTERM once both ranks are computing: each creates started.RANK at its first point, its
+  // handlers installed (the map needs some 16 CPU seconds).
+  testing::ChildProcess mpirun({GEAROPT_MPIEXEC, "-n", "2", "--allow-run-as-root", "--oversubscribe", "-x",
+                                "GEAROPT_STARTED_FILE", GEAROPT_BINARY, "map", "study.yaml", "--out", "out", "--json",
+                                "out.json", "--quiet", "--threads", "1"},
+                               dir.path(), dir / "started");
+  ASSERT_TRUE(mpirun.waitForFiles({dir / "started.0", dir / "started.1"}, testing::kStartLimit))
+      << testing::readFile(dir / "stderr.txt");
+  const std::vector<pid_t> ranks = childrenOf(mpirun.pid());
   ASSERT_EQ(ranks.size(), 2u);
-  std::this_thread::sleep_for(std::chrono::milliseconds(4000));
   for (const pid_t rank : ranks) kill(rank, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 143) << testing::readFile(dir / "stderr.txt");
+  const std::optional<int> code = mpirun.wait(testing::kEndLimit);
+  ASSERT_TRUE(code.has_value()) << "the ranks did not end within " << testing::kEndLimit.count() << " s of SIGTERM";
+  EXPECT_EQ(*code, 143) << testing::readFile(dir / "stderr.txt");
   ASSERT_TRUE(fs::exists(dir / "out.json")) << testing::readFile(dir / "stderr.txt");
   const json m = json::parse(testing::readFile(dir / "out.json"));
   EXPECT_TRUE(m["interrupted"].get<bool>());
@@ -275,39 +268,22 @@ TEST(Mpi, SigtermToTheRanksStopsAReportAtOneStage) {
   replace("samples: 16", "samples: 64");
   replace("survey: {from: 6000, to: 11000, step: 100}", "survey: {from: 6000, to: 11000, step: 10}");
   testing::writeFile(dir / "study.yaml", study);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(dir.path().c_str()) != 0) _exit(127);
-    if (!freopen("stderr.txt", "w", stderr) || !freopen("stdout.txt", "w", stdout)) _exit(127);
-    execl(GEAROPT_MPIEXEC, GEAROPT_MPIEXEC, "-n", "2", "--allow-run-as-root", "--oversubscribe", GEAROPT_BINARY,
-          "report", "study.yaml", "--out", "out", "--quiet", "--threads", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  std::vector<pid_t> ranks;
-  for (int wait = 0; wait < 100 && ranks.size() < 2; ++wait) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ranks = childrenOf(pid);
-  }
+  // SIGTERM once both ranks are searching (started.RANK at their first evaluation).
+  testing::ChildProcess mpirun({GEAROPT_MPIEXEC, "-n", "2", "--allow-run-as-root", "--oversubscribe", "-x",
+                                "GEAROPT_STARTED_FILE", GEAROPT_BINARY, "report", "study.yaml", "--out", "out",
+                                "--quiet", "--threads", "1"},
+                               dir.path(), dir / "started");
+  ASSERT_TRUE(mpirun.waitForFiles({dir / "started.0", dir / "started.1"}, testing::kStartLimit))
+      << testing::readFile(dir / "stderr.txt");
+  const std::vector<pid_t> ranks = childrenOf(mpirun.pid());
   ASSERT_EQ(ranks.size(), 2u);
-  std::this_thread::sleep_for(std::chrono::milliseconds(3000));
   for (const pid_t rank : ranks) kill(rank, SIGTERM);
-  // A rank waiting for a collective the other never makes would hang: 60 s is far beyond the
-  // longest stage's next evaluation.
-  int status = 0;
-  bool ended = false;
-  for (int wait = 0; wait < 600 && !ended; ++wait) {
-    ended = waitpid(pid, &status, WNOHANG) == pid;
-    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  if (!ended) {
-    for (const pid_t rank : ranks) kill(rank, SIGKILL);
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    FAIL() << "the ranks did not end within 60 s of SIGTERM";
-  }
-  ASSERT_TRUE(WIFEXITED(status));
+  // A rank waiting for a collective the other never makes would hang: the limit is far beyond the
+  // longest stage's next evaluation, and the ranks are killed at it.
+  const std::optional<int> code = mpirun.wait(testing::kEndLimit);
+  ASSERT_TRUE(code.has_value()) << "the ranks did not end within " << testing::kEndLimit.count() << " s of SIGTERM";
   const std::string err = testing::readFile(dir / "stderr.txt");
-  EXPECT_EQ(WEXITSTATUS(status), 143) << err;
+  EXPECT_EQ(*code, 143) << err;
   ASSERT_TRUE(fs::exists(dir / "out/summary.json")) << err;
   const json j = json::parse(testing::readFile(dir / "out/summary.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());
