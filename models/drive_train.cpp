@@ -7,7 +7,7 @@
 #include <complex>
 #include <numbers>
 
-#include "models/dynamic_analysis.hpp"
+#include "models/drive_train.hpp"
 
 namespace gearopt {
 

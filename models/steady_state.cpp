@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "models/dynamic_analysis.hpp"
+#include "models/steady_state.hpp"
 #include "models/torsional_gauge.hpp"
 
 namespace gearopt {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "models/dynamic_analysis.hpp"
+#include "models/torsional_integrator.hpp"
 #include "models/friction.hpp"
 
 namespace gearopt {

@@ -1,0 +1,42 @@
+#include "src/study/study_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/errors.hpp"
+#include "src/io/numbers.hpp"
+
+namespace gearopt::study {
+
+optim::ReliefBounds resolveBounds(const Study& study, const MeshTables& tables) {
+  optim::ReliefBounds bounds = optim::defaultBounds(tables, study.relief.designTorque);
+  for (std::size_t g = 0; g < 2; ++g) {
+    if (study.boundOverrides[g].startRoll) bounds[g].startRoll = *study.boundOverrides[g].startRoll;
+    if (study.boundOverrides[g].amount) bounds[g].amount = *study.boundOverrides[g].amount;
+  }
+  if (study.relief.variables == optim::DesignVariables::Tied) {
+    const auto emptyMeet = [](optim::Interval a, optim::Interval b) {
+      return !(std::max(a.lower, b.lower) < std::min(a.upper, b.upper));
+    };
+    std::string what;
+    if (emptyMeet(bounds[0].startRoll, bounds[1].startRoll)) what = "start_roll_deg";
+    if (emptyMeet(bounds[0].amount, bounds[1].amount)) what = "amount";
+    if (!what.empty()) {
+      throw InputError(study.boundsWhere + ": design.bounds = (pinion and gear " + what +
+                       "): no common range for a tied design (expected overlapping pinion and gear bounds)");
+    }
+  }
+  // The defaults come from the physics (the single-pair deflection); at absurd torques the contact
+  // term can make it non-positive or non-finite.
+  for (const auto& b : bounds) {
+    for (const optim::Interval& i : {b.startRoll, b.amount}) {
+      if (!(std::isfinite(i.lower) && std::isfinite(i.upper) && i.lower < i.upper)) {
+        throw NumericalFailure("the default relief bounds are not a finite range (amount up to " +
+                               io::formatNumber(b.amount.upper) + " m at the design torque)");
+      }
+    }
+  }
+  return bounds;
+}
+
+}  // namespace gearopt::study

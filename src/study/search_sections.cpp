@@ -1,0 +1,175 @@
+#include "src/study/study_reader.hpp"
+
+#include "src/io/speed_range.hpp"
+
+#include "src/io/schema.hpp"
+#include "src/io/units.hpp"
+
+namespace gearopt::study::reading {
+
+// A search section (`search`, `dynamic_search`) into `search`, which holds the defaults.
+// `--max-evals` and `--seed` apply to every search section; `--algorithm` only to `search`.
+// Returns the algorithm's text when it is `nsga2` (the Pareto search of `search`; the NLopt
+// options keep their defaults), else nothing.
+std::optional<std::string> readSearch(Reader& r, const std::string& section, optim::SearchOptions& search,
+                                      const StudyOverrides& overrides, const std::string& defaultAlgorithm) {
+  const bool primary = section == "search";
+  const std::string key = section + ".";
+  std::string algorithmText =
+      r.text(key + "algorithm").value_or(defaultAlgorithm.empty() ? search.algorithm.text() : defaultAlgorithm);
+  std::optional<std::string> algorithmOption;
+  if (primary && overrides.algorithm) {
+    algorithmText = *overrides.algorithm;
+    algorithmOption = "--algorithm " + algorithmText;
+  }
+  std::optional<std::string> nsga2;
+  if (primary && algorithmText == "nsga2") {
+    nsga2 = algorithmOption ? *algorithmOption : r.where(r.line(key + "algorithm"));
+  } else if (const auto choice = optim::parseAlgorithmChoice(algorithmText)) {
+    search.algorithm = *choice;
+  } else {
+    const std::string expected = "one of " + optim::algorithmNames() +
+                                 ", or A+B with B one of bobyqa, cobyla, neldermead, sbplx" +
+                                 (primary ? ", or nsga2 with objectives: [A, B]" : "");
+    if (algorithmOption) {
+      r.optionProblem(*algorithmOption, key + "algorithm", algorithmText, "unknown algorithm", expected);
+    } else {
+      r.problem(r.line(key + "algorithm"), key + "algorithm", algorithmText, "unknown algorithm", expected);
+    }
+  }
+  const std::string budgetExpected = "an integer ≥ 1";
+  if (const auto n = r.integer(key + "max_evaluations", 1, budgetExpected)) {
+    search.maxEvaluations = static_cast<int>(std::min<long long>(*n, 100000000));
+  }
+  if (overrides.maxEvaluations) {
+    if (*overrides.maxEvaluations < 1) {
+      // Reported once, against the primary search.
+      if (primary) {
+        r.optionProblem("--max-evals " + std::to_string(*overrides.maxEvaluations), key + "max_evaluations",
+                        std::to_string(*overrides.maxEvaluations), "out of range", budgetExpected);
+      }
+    } else {
+      search.maxEvaluations = *overrides.maxEvaluations;
+    }
+  }
+  if (!nsga2 && search.algorithm.polish && search.maxEvaluations < 2) {
+    r.problem(r.line(key + "max_evaluations"), key + "max_evaluations", std::to_string(search.maxEvaluations),
+              "too small for a search with a polish stage", "an integer ≥ 2");
+  }
+  if (const auto share = r.real(key + "polish_share", [](double v) { return v > 0.0 && v < 1.0; },
+                                "a number between 0 and 1")) {
+    search.polishShare = *share;
+  }
+  if (const auto x = r.real(key + "xtol_rel", nonNegative, "a number ≥ 0")) search.xtolRel = *x;
+  if (const auto f = r.real(key + "ftol_rel", nonNegative, "a number ≥ 0")) search.ftolRel = *f;
+  if (const auto sd = r.integer(key + "seed", 0, "an integer ≥ 0")) search.seed = static_cast<unsigned long>(*sd);
+  if (overrides.seed) {
+    if (*overrides.seed < 0) {
+      if (primary) {
+        r.optionProblem("--seed " + std::to_string(*overrides.seed), key + "seed", std::to_string(*overrides.seed),
+                        "out of range", "an integer ≥ 0");
+      }
+    } else {
+      search.seed = static_cast<unsigned long>(*overrides.seed);
+    }
+  }
+  if (const auto m = r.integer(key + "mlsl_local_evaluations", 0, "an integer ≥ 0")) {
+    search.mlslLocalEvaluations = static_cast<int>(std::min<long long>(*m, 100000000));
+  }
+  if (const auto n = r.integer(key + "restarts", 0, "an integer ≥ 0")) {
+    search.restarts = static_cast<int>(std::min<long long>(*n, 1000000));
+  }
+  return nsga2;
+}
+
+// The search for the dynamic optimum starts from the static optimum: by default a local
+// COBYLA search from there (it also takes the constraints natively), with a budget that suits
+// evaluations costing a whole speed band.
+optim::SearchOptions defaultDynamicSearch() {
+  optim::SearchOptions search;
+  search.algorithm = {optim::Algorithm::Cobyla, std::nullopt};
+  search.maxEvaluations = 200;
+  return search;
+}
+
+// The `report` and `dynamic_search` sections (gearopt report); `study.speeds` is the speed band.
+void readReport(Reader& r, Study& study, double designTorque, double torqueFactor, const std::string& torqueUnit,
+                const StudyOverrides& overrides) {
+  ReportSettings& report = study.report;
+  report.dynamicSearch = defaultDynamicSearch();
+  readSearch(r, "dynamic_search", report.dynamicSearch, overrides);
+  // The robust optimum: each evaluation costs (samples + 1) × cases static solutions, so a budget
+  // a third of the static search's default, over the static optimum's shapes only.
+  report.robustSearch.maxEvaluations = 1000;
+  readSearch(r, "robust_search", report.robustSearch, overrides);
+
+  const std::string rpmExpected = "a number > 0 rpm";
+  // Table speeds: the band's own when it has at most 7, else 7 of them evenly spread.
+  if (const auto speeds = r.list("report.speeds", positive, "a list of speeds > 0 rpm")) {
+    if (speeds->empty()) {
+      r.problem(r.line("report.speeds"), "report.speeds", "(list of 0)", "empty speed list", "at least one speed > 0 rpm");
+    }
+    report.tableSpeeds = *speeds;
+  } else if (!r.find("report.speeds")) {
+    const std::vector<double>& band = study.speeds;
+    constexpr std::size_t kTableSpeeds = 7;
+    if (band.size() <= kTableSpeeds) {
+      report.tableSpeeds = band;
+    } else {
+      for (std::size_t i = 0; i < kTableSpeeds; ++i) {
+        report.tableSpeeds.push_back(band[(i * (band.size() - 1) + (kTableSpeeds - 1) / 2) / (kTableSpeeds - 1)]);
+      }
+    }
+  }
+
+  // Survey: the dynamic factor against speed; default the speed band itself.
+  if (r.find("report.survey")) {
+    const auto from = r.real("report.survey.from", positive, rpmExpected);
+    const auto to = r.real("report.survey.to", positive, rpmExpected);
+    const auto step = r.real("report.survey.step", positive, rpmExpected);
+    if (!r.find("report.survey.from")) {
+      r.problem(r.line("report.survey"), "report.survey.from", "(missing)", "empty speed survey", "from, to, step");
+    }
+    if (from && to && *to < *from) {
+      r.problem(r.line("report.survey.to"), "report.survey.to", r.text("report.survey.to").value_or(""),
+                "empty speed survey: below report.survey.from", "a number ≥ report.survey.from");
+    } else if (from) {
+      const double end = to.value_or(*from);
+      if (end > *from && !step) {
+        r.problem(r.line("report.survey"), "report.survey.step", "(missing)", "required when to > from", rpmExpected);
+      } else if (io::speedCount(*from, end, step.value_or(1.0)) > io::kMaxSpeeds) {
+        r.problem(r.line("report.survey.step"), "report.survey.step", r.text("report.survey.step").value_or(""),
+                  "gives more than 100000 speeds", "a step ≥ " + io::formatNumber((end - *from) / io::kMaxSpeeds) + " rpm");
+      } else {
+        report.surveySpeeds = io::speedRange(*from, end, step.value_or(1.0));
+      }
+    }
+  } else {
+    report.surveySpeeds = study.speeds;
+  }
+
+  // Torque band of the table: the study's torque_band if given, else 50–110 % of the design
+  // torque at 7 points; the Harris map 10–150 % at 15 points.
+  const auto percentRange = [&](double fromPercent, double toPercent, int points) {
+    std::vector<double> torques;
+    for (int i = 0; i < points; ++i) {
+      torques.push_back(designTorque / 100.0 *
+                        (fromPercent + (toPercent - fromPercent) * static_cast<double>(i) / static_cast<double>(points - 1)));
+    }
+    return torques;
+  };
+  if (r.find("report.torque_band")) {
+    report.torqueBand = torqueList(r, "report.torque_band", designTorque, torqueFactor, torqueUnit, 7);
+  } else if (r.find("torque_band")) {
+    report.torqueBand = study.objective.bandTorques;
+  } else {
+    report.torqueBand = percentRange(50.0, 110.0, 7);
+  }
+  if (r.find("report.harris")) {
+    report.harrisTorques = torqueList(r, "report.harris", designTorque, torqueFactor, torqueUnit, 15);
+  } else {
+    report.harrisTorques = percentRange(10.0, 150.0, 15);
+  }
+}
+
+}  // namespace gearopt::study::reading
