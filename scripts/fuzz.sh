@@ -19,7 +19,8 @@ seconds=${1:-30}
 if [ $# -gt 0 ]; then shift; fi
 jobs=${GEAROPT_FUZZ_JOBS:-1}
 
-packages=(clang-14 libclang-rt-14-dev llvm-14 cmake ninja-build libyaml-cpp-dev)
+packages=(clang-14 libclang-rt-14-dev llvm-14 cmake ninja-build libyaml-cpp-dev libeigen3-dev libnlopt-cxx-dev
+          libceres-dev libboost-dev libpagmo-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -56,6 +57,7 @@ seeds() {
     digitised_profile) ls configs/gears/*.MOD ;;
     yaml_reader) ls configs/gears/*.yaml ;;
     chart_csv) find configs tests/data -name '*.csv' -not -path 'tests/data/fuzz/*' ;;
+    study) ls configs/studies/*.yaml ;;
   esac
   # Hand-made seeds where configs/ has none (tests/fuzz/corpus/READER/), then the regressions.
   for d in "tests/fuzz/corpus/$reader" "tests/data/fuzz/$reader"; do

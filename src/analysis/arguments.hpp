@@ -9,7 +9,9 @@
 
 #include "models/gear_system.hpp"
 #include "models/static_analysis.hpp"
+#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
+#include "src/io/system_builder.hpp"
 
 namespace gearopt::analysis {
 
@@ -49,5 +51,20 @@ std::string torqueText(double torque, UnitSystem units);
 // A sample count of the spread over a fitted covariance: 1 ≤ N ≤ 100000 and a model with a fitted
 // covariance to sample (study::hasFittedCovariance), else an InputError naming `name`.
 int checkSamples(int samples, const GearSystem& system, const std::string& name);
+
+// A spread over `samples` draws of the model's fitted covariance: checked as checkSamples, then
+// `compute()`, its physics failures the model's input errors and a failing draw a NumericalFailure
+// naming it.
+template <typename F>
+auto sampledSpread(const io::LoadedModel& model, int samples, const std::string& name, F&& compute) {
+  checkSamples(samples, model.system, name);
+  return io::withModelErrors(model.tree, [&] {
+    try {
+      return compute();
+    } catch (const NumericalFailure& e) {
+      throw NumericalFailure(std::string(e.what()) + " (a sample of the fitted covariance)");
+    }
+  });
+}
 
 }  // namespace gearopt::analysis

@@ -72,11 +72,12 @@ ComparisonResult compareDesigns(ComparisonRequest request, const ProgressFn& pro
   s.report.robustSearch.stop = distributed.stop();
   const GearSystem& system = s.model.system;
   const double torque = s.relief.designTorque;
-  result.geometry = io::withModelErrors(s.model.tree, [&] { return buildGeometry(system); });
-  result.tables = io::withModelErrors(s.model.tree, [&] { return buildMeshTables(system, result.geometry); });
+  StudyMeshes meshes = studyMeshes(s);
+  result.geometry = std::move(meshes.geometry);
+  result.tables = std::move(meshes.tables);
   const MeshGeometry& geometry = result.geometry;
   const MeshTables& tables = result.tables;
-  const Modification fixed = io::withModelErrors(s.model.tree, [&] { return resolveModification(system, tables, torque); });
+  const Modification fixed = std::move(meshes.fixed);
   s.relief.bounds = study::resolveBounds(s, tables);
   const io::UnitSet su = io::summaryUnits(system.units);
   // Progress: a search's evaluations with its best value so far, a stage that begins.

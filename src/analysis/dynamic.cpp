@@ -182,14 +182,9 @@ SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, con
 
 optim::RobustEvaluation sweepSpread(const io::LoadedModel& model, const SweepRun& run, int samples,
                                     const std::string& name, unsigned threads) {
-  checkSamples(samples, model.system, name);
-  return io::withModelErrors(model.tree, [&] {
-    try {
-      return study::fittedDynamicFactorSpread(model.system, run.tables, run.modification, run.torque, run.rpms,
-                                              samples, threads);
-    } catch (const NumericalFailure& e) {
-      throw NumericalFailure(std::string(e.what()) + " (a sample of the fitted covariance)");
-    }
+  return sampledSpread(model, samples, name, [&] {
+    return study::fittedDynamicFactorSpread(model.system, run.tables, run.modification, run.torque, run.rpms,
+                                            samples, threads);
   });
 }
 

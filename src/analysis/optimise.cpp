@@ -23,15 +23,25 @@ fs::path studyFolder(const study::Study& study, const Destination& destination) 
   return destination.folder.empty() ? fs::path("results") / study.name : destination.folder;
 }
 
+StudyMeshes studyMeshes(const study::Study& s) {
+  const GearSystem& system = s.model.system;
+  StudyMeshes m;
+  m.geometry = io::withModelErrors(s.model.tree, [&] { return buildGeometry(system); });
+  m.tables = io::withModelErrors(s.model.tree, [&] { return buildMeshTables(system, m.geometry); });
+  m.fixed = io::withModelErrors(s.model.tree, [&] { return resolveModification(system, m.tables, s.relief.designTorque); });
+  return m;
+}
+
 OptimiseResult optimise(OptimiseRequest request, const ProgressFn& progress, StopFlag stop) {
   OptimiseResult r;
   r.study = std::move(request.study);
   r.threads = request.threads;
   study::Study& s = r.study;
   const GearSystem& system = s.model.system;
-  r.geometry = io::withModelErrors(s.model.tree, [&] { return buildGeometry(system); });
-  r.tables = io::withModelErrors(s.model.tree, [&] { return buildMeshTables(system, r.geometry); });
-  r.fixed = io::withModelErrors(s.model.tree, [&] { return resolveModification(system, r.tables, s.relief.designTorque); });
+  StudyMeshes meshes = studyMeshes(s);
+  r.geometry = std::move(meshes.geometry);
+  r.tables = std::move(meshes.tables);
+  r.fixed = std::move(meshes.fixed);
 
   // Under several MPI ranks the dynamic objectives' speed bands and the robust objectives'
   // samples × cases × speeds go across the ranks; the ranks run the same search, and one whose

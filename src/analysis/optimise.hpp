@@ -47,4 +47,13 @@ Outputs optimiseStudy(OptimiseRequest request, const Destination& destination, c
 // results/<study-name>/ unless the destination names a folder.
 std::filesystem::path studyFolder(const study::Study& study, const Destination& destination);
 
+// What every study's search starts from: the model's geometry and mesh tables, and its own
+// modification at the design torque (the gears a search does not design keep it).
+struct StudyMeshes {
+  MeshGeometry geometry;
+  MeshTables tables;
+  Modification fixed;
+};
+StudyMeshes studyMeshes(const study::Study& study);
+
 }  // namespace gearopt::analysis

@@ -16,10 +16,9 @@ ParetoResult paretoOptimise(OptimiseRequest request, const ProgressFn& progress,
   r.study = std::move(request.study);
   r.threads = request.threads;
   study::Study& s = r.study;
-  const GearSystem& system = s.model.system;
-  const MeshGeometry geometry = io::withModelErrors(s.model.tree, [&] { return buildGeometry(system); });
-  r.tables = io::withModelErrors(s.model.tree, [&] { return buildMeshTables(system, geometry); });
-  r.fixed = io::withModelErrors(s.model.tree, [&] { return resolveModification(system, r.tables, s.relief.designTorque); });
+  StudyMeshes meshes = studyMeshes(s);
+  r.tables = std::move(meshes.tables);
+  r.fixed = std::move(meshes.fixed);
   s.relief.bounds = study::resolveBounds(s, r.tables);
   // Every rank runs the same study; the robust objectives' items go across the ranks.
   parallel::DistributedObjectives distributed(stop);

@@ -59,13 +59,8 @@ StaticRun runStatic(const io::LoadedModel& model, const StaticRequest& request) 
 
 optim::RobustEvaluation staticSpread(const io::LoadedModel& model, const StaticRun& run, int samples,
                                      const std::string& name, unsigned threads) {
-  checkSamples(samples, model.system, name);
-  return io::withModelErrors(model.tree, [&] {
-    try {
-      return study::fittedSteSpread(model.system, run.tables, run.modification, run.torque, samples, threads);
-    } catch (const NumericalFailure& e) {
-      throw NumericalFailure(std::string(e.what()) + " (a sample of the fitted covariance)");
-    }
+  return sampledSpread(model, samples, name, [&] {
+    return study::fittedSteSpread(model.system, run.tables, run.modification, run.torque, samples, threads);
   });
 }
 

@@ -6,7 +6,6 @@
 
 #include "src/analysis/dynamic.hpp"
 #include "src/cli/commands.hpp"
-#include "src/cli/progress.hpp"
 
 namespace gearopt::cli {
 
@@ -41,14 +40,11 @@ Command dynamicCommand(CLI::App& app) {
                     "Exit with 3 (writing nothing) when the motion reaches no orbit of up to 8 mesh periods; without it "
                     "such a speed is reported with its window statistics, flagged");
   return {command, [o](Face& face) {
-            const analysis::Destination destination = o->model.delivery.destination();
-            const io::LoadedModel model = o->model.load();
-            // Before the long computation, so that a bad --plots name fails at once.
-            const report::PlotSelection plots = report::plotSelection(model.system, o->model.plots);
             o->request.threads = face.threads;
-            const analysis::DynamicRun run = analysis::runDynamic(model, o->request);
-            return deliver(face, o->model.delivery,
-                           analysis::dynamicOutputs(model, o->model.model, run, o->request, plots, destination));
+            return runModelCommand(face, o->model, false, [&](const ModelJob& job) {
+              return analysis::dynamicOutputs(job.model, o->model.model, analysis::runDynamic(job.model, o->request),
+                                              o->request, job.plots, job.destination);
+            });
           }};
 }
 
@@ -78,18 +74,12 @@ Command sweepCommand(CLI::App& app) {
       ->type_name("manual|applied");
   addThreadsOption(command, o->threads);
   return {command, [o](Face& face) {
-            const analysis::Destination destination = o->model.delivery.destination();
             o->request.threads = o->threads.value_or(face.threads);
             o->request.factor = report::parseSurveyFactor(o->factor, "--factor");
-            const io::LoadedModel model = o->model.load();
-            // Before the long computation, so that a bad --plots name fails at once.
-            const report::PlotSelection plots = report::plotSelection(model.system, o->model.plots);
-            const InterruptScope interrupt;
-            ProgressLine line(face.err, face.ranks.root() && progressWanted(o->model.delivery.quiet));
-            const analysis::SweepRun run = analysis::runSweep(model, o->request, progressOf(line, face), interrupt.flag());
-            line.clear();
-            return deliver(face, o->model.delivery,
-                           analysis::sweepOutputs(model, o->model.model, run, o->request, plots, destination), &interrupt);
+            return runModelCommand(face, o->model, true, [&](const ModelJob& job) {
+              const analysis::SweepRun run = analysis::runSweep(job.model, o->request, job.progress, job.stop);
+              return analysis::sweepOutputs(job.model, o->model.model, run, o->request, job.plots, job.destination);
+            });
           },
           true};
 }

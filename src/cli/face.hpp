@@ -12,8 +12,10 @@
 
 #include "src/analysis/analysis.hpp"
 #include "src/cli/interrupt.hpp"
+#include "src/cli/progress.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/parallel/batch.hpp"
+#include "src/report/plots.hpp"
 
 namespace CLI {
 class App;
@@ -78,7 +80,7 @@ void addThreadsOption(CLI::App* command, std::optional<unsigned>& threads);
 // ranks) is created at the computation's first progress, its signal handlers installed — what
 // tests wait for instead of sleeping (docs/testing.md). Empty when neither is wanted, so that the
 // computation formats nothing.
-analysis::ProgressFn progressOf(class ProgressLine& line, const Face& face);
+analysis::ProgressFn progressOf(ProgressLine& line, const Face& face);
 
 // Delivers: the files (the JSON among them unless it goes to standard output) all or nothing,
 // then the summary (to standard error when the JSON goes to standard output; not with --quiet),
@@ -87,9 +89,41 @@ analysis::ProgressFn progressOf(class ProgressLine& line, const Face& face);
 // 143 after SIGTERM (or another rank's signal), the message's "interrupted" naming the signal.
 int deliver(Face& face, const Delivery& delivery, analysis::Outputs outputs, const InterruptScope* interrupt = nullptr);
 
+// What a model command's computation gets: the model, the charts --plots asked for (checked
+// before the computation), where the outputs go, and for an interruptible command the status line
+// and the stop flag of its signal handlers.
+struct ModelJob {
+  const io::LoadedModel& model;
+  const report::PlotSelection& plots;
+  const analysis::Destination& destination;
+  analysis::ProgressFn progress;
+  analysis::StopFlag stop = nullptr;
+};
+
+// A model command: loads the model, checks --plots, runs `compute(job)` → Outputs (with the
+// signal handlers and the status line when `interruptible`) and delivers.
+template <typename Compute>
+int runModelCommand(Face& face, const ModelOptions& options, bool interruptible, Compute&& compute);
+
 // Runs a command and turns its failures into the contract's messages and exit codes: InputError
 // and OutputError → 2, NumericalFailure → 3, a failing batch item (a bug) → 1 named by the
 // command, anything else → 1 (a bug).
 int guarded(std::ostream& err, const std::string& command, const std::function<int()>& body);
+
+// ---- runModelCommand ----------------------------------------------------------------------------
+
+template <typename Compute>
+int runModelCommand(Face& face, const ModelOptions& options, bool interruptible, Compute&& compute) {
+  const analysis::Destination destination = options.delivery.destination();
+  const io::LoadedModel model = options.load();
+  // Before the computation, so that a bad --plots name fails at once.
+  const report::PlotSelection plots = report::plotSelection(model.system, options.plots);
+  if (!interruptible) return deliver(face, options.delivery, compute(ModelJob{model, plots, destination, {}, nullptr}));
+  const InterruptScope interrupt;
+  ProgressLine line(face.err, face.ranks.root() && progressWanted(options.delivery.quiet));
+  analysis::Outputs outputs = compute(ModelJob{model, plots, destination, progressOf(line, face), interrupt.flag()});
+  line.clear();
+  return deliver(face, options.delivery, std::move(outputs), &interrupt);
+}
 
 }  // namespace gearopt::cli

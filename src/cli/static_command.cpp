@@ -6,7 +6,6 @@
 
 #include "src/analysis/static.hpp"
 #include "src/cli/commands.hpp"
-#include "src/cli/progress.hpp"
 
 namespace gearopt::cli {
 
@@ -37,13 +36,11 @@ Command staticCommand(CLI::App& app) {
                       "samples of it")
       ->type_name("N");
   return {command, [o](Face& face) {
-            const analysis::Destination destination = o->model.delivery.destination();
-            const io::LoadedModel model = o->model.load();
-            const report::PlotSelection plots = report::plotSelection(model.system, o->model.plots);
             o->request.threads = face.threads;
-            const analysis::StaticRun run = analysis::runStatic(model, o->request);
-            return deliver(face, o->model.delivery,
-                           analysis::staticOutputs(model, o->model.model, run, o->request, plots, destination));
+            return runModelCommand(face, o->model, false, [&](const ModelJob& job) {
+              return analysis::staticOutputs(job.model, o->model.model, analysis::runStatic(job.model, o->request),
+                                             o->request, job.plots, job.destination);
+            });
           }};
 }
 
@@ -58,19 +55,13 @@ Command harrisCommand(CLI::App& app) {
       ->required()
       ->type_name("T1,T2,...");
   return {command, [o](Face& face) {
-            const analysis::Destination destination = o->model.delivery.destination();
-            const io::LoadedModel model = o->model.load();
-            const report::PlotSelection plots = report::plotSelection(model.system, o->model.plots);
             o->request.threads = face.threads;
             // Interruptible between torques (SIGINT 130, SIGTERM 143): the torques completed are
             // written, marked interrupted.
-            const InterruptScope interrupt;
-            ProgressLine line(face.err, progressWanted(o->model.delivery.quiet));
-            const analysis::HarrisRun run = analysis::runHarris(model, o->request, progressOf(line, face), interrupt.flag());
-            line.clear();
-            return deliver(face, o->model.delivery,
-                           analysis::harrisOutputs(model, o->model.model, run, o->request, plots, destination),
-                           &interrupt);
+            return runModelCommand(face, o->model, true, [&](const ModelJob& job) {
+              const analysis::HarrisRun run = analysis::runHarris(job.model, o->request, job.progress, job.stop);
+              return analysis::harrisOutputs(job.model, o->model.model, run, o->request, job.plots, job.destination);
+            });
           }};
 }
 

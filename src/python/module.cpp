@@ -138,6 +138,19 @@ auto watched(F&& compute, bool& interrupted) -> decltype(compute(nullptr)) {
   return std::move(*result);
 }
 
+// A model analysis's document as Python, its "run" the timing since `start` and the build;
+// raised as Interrupted with `message` when a Ctrl-C came.
+py::object delivered(api::Document json, std::chrono::steady_clock::time_point start, bool interrupted,
+                     const std::string& message) {
+  api::Document run;
+  run["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.update(api::buildInfo());
+  json["run"] = run;
+  py::object result = python::toPython(json);
+  if (interrupted) raiseInterrupted(message, result);
+  return result;
+}
+
 // The document of a computation that cannot stop early (static, dynamic): a Ctrl-C during it
 // raises Interrupted once it is done, with the complete result.
 template <typename F>
@@ -145,13 +158,7 @@ py::object document(F&& compute) {
   const auto start = std::chrono::steady_clock::now();
   bool interrupted = false;
   api::Document json = watched([&](api::StopFlag) { return compute(); }, interrupted);
-  api::Document run;
-  run["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.update(api::buildInfo());
-  json["run"] = run;
-  py::object result = python::toPython(json);
-  if (interrupted) raiseInterrupted("interrupted (the computation had completed)", result);
-  return result;
+  return delivered(std::move(json), start, interrupted, "interrupted (the computation had completed)");
 }
 
 api::LoadOptions loadOptions(const py::object& set, const std::optional<std::filesystem::path>& mod) {
@@ -288,16 +295,8 @@ PYBIND11_MODULE(gearopt, m) {
             const api::HarrisRun run = watched(
                 [&](api::StopFlag stop) { return api::runHarris(model, torques, stop, countedMarker()); }, interrupted);
             if (run.results.empty()) raiseInterrupted("interrupted before the first torque was complete", py::none());
-            api::Document json = api::harrisDocument(model, run);
-            api::Document record;
-            record["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            record.update(api::buildInfo());
-            json["run"] = record;
-            py::object result = python::toPython(json);
-            if (interrupted) {
-              raiseInterrupted("interrupted: " + std::to_string(run.results.size()) + " torques completed", result);
-            }
-            return result;
+            return delivered(api::harrisDocument(model, run), start, interrupted,
+                             "interrupted: " + std::to_string(run.results.size()) + " torques completed");
           },
           py::arg("torques"),
           "PTP STE and STE curves for a family of torques (`gearopt harris`), model units. Ctrl-C stops it between "
@@ -330,15 +329,8 @@ PYBIND11_MODULE(gearopt, m) {
                 },
                 interrupted);
             if (json.is_null()) raiseInterrupted("interrupted before the first speed was complete", py::none());
-            api::Document run;
-            run["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            run.update(api::buildInfo());
-            json["run"] = run;
-            py::object result = python::toPython(json);
-            if (interrupted) {
-              raiseInterrupted("interrupted: " + std::to_string(json["rpm"].size()) + " speeds completed", result);
-            }
-            return result;
+            const std::string message = "interrupted: " + std::to_string(json["rpm"].size()) + " speeds completed";
+            return delivered(std::move(json), start, interrupted, message);
           },
           py::arg("from_rpm") = py::none(), py::arg("to_rpm") = py::none(), py::arg("step") = py::none(),
           py::arg("torque") = py::none(), py::arg("strict") = false, py::arg("refine") = true,

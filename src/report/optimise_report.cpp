@@ -36,6 +36,18 @@ Json gearJson(const optim::ShapeRun& run, const Modification& fixed, const GearS
 
 }  // namespace
 
+std::string reliefColumns(const std::array<std::optional<optim::GearRelief>, 2>& design, const io::UnitSet& u) {
+  std::string text;
+  for (std::size_t g = 0; g < 2; ++g) {
+    const auto& gear = design[g];
+    const std::size_t startWidth = g == 0 ? 14 : 12;
+    text += gear ? io::padLeft(io::significant(gear->startRoll * kDegPerRad, 5) + "°", startWidth) +
+                       io::padLeft(io::significant(u.deviation.fromSI(gear->amount), 4), 14)
+                 : io::padLeft("(model's)", startWidth) + io::padLeft("", 14);
+  }
+  return text;
+}
+
 std::string designTitle(const std::string& key) {
   if (key == "robust_optimum") return "robust optimum";
   if (key == "nominal_optimum") return "nominal optimum";
@@ -178,14 +190,7 @@ std::string optimiseSummary(const OptimiseReport& report, const fs::path& folder
                                                30);
     line += io::padLeft(io::significant(value.fromSI(run.summary.value), 5), 14);
     line += io::padLeft(std::to_string(run.summary.evaluations), 13);
-    for (std::size_t g = 0; g < 2; ++g) {
-      const auto& gear = run.design[g];
-      const std::size_t startWidth = g == 0 ? 14 : 12;
-      line += gear ? io::padLeft(io::significant(gear->startRoll * kDegPerRad, 5) + "°", startWidth) +
-                         io::padLeft(io::significant(u.deviation.fromSI(gear->amount), 4), 14)
-                   : io::padLeft("(model's)", startWidth) + io::padLeft("", 14);
-    }
-    text += line + "\n";
+    text += line + reliefColumns(run.design, u) + "\n";
   }
   const double best = result.bestRun().summary.value;
   const std::string bounds = study::onBoundText(bestOnBound, std::string(u.deviation.label), u.deviation.fromSI(1.0));

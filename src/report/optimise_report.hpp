@@ -12,6 +12,7 @@
 #include "models/geometry.hpp"
 #include "optim/relief_search.hpp"
 #include "optim/robust_objective.hpp"
+#include "src/io/display_units.hpp"
 #include "src/study/robust_designs.hpp"
 #include "src/study/study_config.hpp"
 
@@ -26,6 +27,10 @@ struct DesignSet {
   std::vector<std::vector<study::OnBound>> onBound;
   std::vector<optim::RobustEvaluation> evaluations;
 };
+
+// The summaries' relief columns of one design: each gear's start roll angle (the pinion's
+// 14 characters wide, the gear's 12) and amount (14), "(model's)" for a gear not designed.
+std::string reliefColumns(const std::array<std::optional<optim::GearRelief>, 2>& design, const io::UnitSet& units);
 
 // "robust optimum", "nominal optimum", "model's relief", "unmodified".
 std::string designTitle(const std::string& key);

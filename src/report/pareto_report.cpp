@@ -4,6 +4,7 @@
 #include "src/io/display_units.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/text.hpp"
+#include "src/report/optimise_report.hpp"
 #include "src/study/robust_designs.hpp"
 
 namespace gearopt::report {
@@ -103,14 +104,7 @@ std::string paretoSummary(const ParetoReport& report, const fs::path& folder) {
     const study::ParetoDesign& d = r.front[i];
     std::string line = "  " + io::padLeft(i == r.knee ? "knee" : std::to_string(i), 6) +
                        io::padLeft(v(0, d.values[0]), 16) + io::padLeft(v(1, d.values[1]), 16);
-    for (std::size_t g = 0; g < 2; ++g) {
-      const auto& gear = d.design[g];
-      const std::size_t w = g == 0 ? 14 : 12;
-      line += gear ? io::padLeft(io::significant(gear->startRoll * kDegPerRad, 5) + "°", w) +
-                         io::padLeft(io::significant(u.deviation.fromSI(gear->amount), 4), 14)
-                   : io::padLeft("(model's)", w) + io::padLeft("", 14);
-    }
-    text += line + "\n";
+    text += line + reliefColumns(d.design, u) + "\n";
   }
   text += "\n  " + std::to_string(r.evaluations) + " NSGA-II evaluations, " + std::to_string(r.steadyStates) +
           " dynamic steady states in " + io::significant(r.seconds, 3) + " s; results in " + folder.string() + "/\n";
