@@ -7,9 +7,9 @@
 #include <string>
 #include <string_view>
 
+#include "models/errors.hpp"
 #include "models/gear_system.hpp"
 #include "models/static_analysis.hpp"
-#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/system_builder.hpp"
 

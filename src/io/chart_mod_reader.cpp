@@ -7,9 +7,9 @@
 #include <map>
 #include <optional>
 
+#include "models/errors.hpp"
 #include "src/io/csv_records.hpp"
 #include "src/io/digitised_profile.hpp"
-#include "models/errors.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/model_tree.hpp"
 #include "src/io/numbers.hpp"

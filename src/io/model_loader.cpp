@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "src/io/digitised_profile.hpp"
 #include "models/errors.hpp"
+#include "src/io/digitised_profile.hpp"
 #include "src/io/legacy_reader.hpp"
 #include "src/io/overrides.hpp"
 #include "src/io/schema.hpp"

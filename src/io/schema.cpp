@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "src/io/numbers.hpp"
 #include "models/gear_system.hpp"
+#include "src/io/numbers.hpp"
 
 namespace gearopt::io {
 

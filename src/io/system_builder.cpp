@@ -4,8 +4,8 @@
 #include <cmath>
 #include <optional>
 
-#include "src/io/fitted_covariance.hpp"
 #include "models/errors.hpp"
+#include "src/io/fitted_covariance.hpp"
 #include "src/io/model_messages.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/plausibility.hpp"

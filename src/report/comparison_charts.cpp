@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#include "src/io/numbers.hpp"
 #include "src/io/display_units.hpp"
+#include "src/io/numbers.hpp"
+#include "src/io/text.hpp"
 #include "src/report/plots.hpp"
 #include "src/report/robust_charts.hpp"
 #include "src/study/robust_designs.hpp"
-#include "src/io/text.hpp"
 
 namespace gearopt::report {
 

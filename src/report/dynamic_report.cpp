@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "models/errors.hpp"
+#include "src/io/display_units.hpp"
 #include "src/io/model_tree.hpp"
 #include "src/io/numbers.hpp"
-#include "src/report/csv.hpp"
-#include "src/io/display_units.hpp"
-#include "src/report/static_report.hpp"
 #include "src/io/text.hpp"
+#include "src/report/csv.hpp"
+#include "src/report/static_report.hpp"
 
 namespace gearopt::report {
 

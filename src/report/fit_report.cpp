@@ -9,9 +9,9 @@
 #include "models/fitted_profile.hpp"
 #include "src/io/csv_records.hpp"
 #include "src/io/numbers.hpp"
+#include "src/io/text.hpp"
 #include "src/io/units.hpp"
 #include "src/report/csv.hpp"
-#include "src/io/text.hpp"
 
 namespace gearopt::report {
 

@@ -1,11 +1,11 @@
 #include "src/report/harris_report.hpp"
 
 
-#include "src/io/numbers.hpp"
-#include "src/report/csv.hpp"
 #include "src/io/display_units.hpp"
-#include "src/report/static_report.hpp"
+#include "src/io/numbers.hpp"
 #include "src/io/text.hpp"
+#include "src/report/csv.hpp"
+#include "src/report/static_report.hpp"
 
 namespace gearopt::report {
 

@@ -5,15 +5,15 @@
 #include <sstream>
 
 #include "models/errors.hpp"
+#include "src/io/display_units.hpp"
 #include "src/io/model_tree.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/schema.hpp"
-#include "src/io/units.hpp"
-#include "src/study/map_outputs.hpp"
-#include "src/report/csv.hpp"
-#include "src/io/display_units.hpp"
-#include "src/report/plots_map.hpp"
 #include "src/io/text.hpp"
+#include "src/io/units.hpp"
+#include "src/report/csv.hpp"
+#include "src/report/plots_map.hpp"
+#include "src/study/map_outputs.hpp"
 
 namespace gearopt::report {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "src/study/map_outputs.hpp"
 #include "src/report/output_files.hpp"
+#include "src/study/map_outputs.hpp"
 #include "src/study/study_config.hpp"
 
 namespace gearopt::report {

@@ -7,8 +7,8 @@
 #include <numeric>
 
 #include "models/errors.hpp"
-#include "src/io/numbers.hpp"
 #include "src/io/display_units.hpp"
+#include "src/io/numbers.hpp"
 #include "src/io/text.hpp"
 
 namespace gearopt::report {

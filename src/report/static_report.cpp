@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <optional>
 
-#include "src/io/units.hpp"
-#include "src/report/csv.hpp"
 #include "src/io/display_units.hpp"
 #include "src/io/text.hpp"
+#include "src/io/units.hpp"
+#include "src/report/csv.hpp"
 
 namespace gearopt::report {
 

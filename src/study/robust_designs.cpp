@@ -4,9 +4,9 @@
 
 #include "src/io/numbers.hpp"
 #include "src/io/schema.hpp"
+#include "src/io/text.hpp"
 #include "src/io/units.hpp"
 #include "src/io/yaml_writer.hpp"
-#include "src/io/text.hpp"
 
 namespace gearopt::study {
 

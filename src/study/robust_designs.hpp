@@ -17,8 +17,8 @@
 #include "optim/relief_problem.hpp"
 #include "optim/relief_search.hpp"
 #include "optim/robust_objective.hpp"
-#include "src/io/model_tree.hpp"
 #include "src/io/display_units.hpp"
+#include "src/io/model_tree.hpp"
 
 namespace gearopt::study {
 

@@ -198,15 +198,15 @@ Study loadStudyText(const std::string& text, const std::string& named, const fs:
   optim::ReliefStudySettings& relief = study.relief;
   relief.designTorque = designTorque;
   const std::string variables = r.text("design.variables").value_or("both");
-  if (variables == "both") {
-    relief.variables = optim::DesignVariables::Both;
-  } else if (variables == "tied") {
-    relief.variables = optim::DesignVariables::Tied;
-  } else if (variables == "pinion") {
-    relief.variables = optim::DesignVariables::PinionOnly;
-  } else if (variables == "gear") {
-    relief.variables = optim::DesignVariables::GearOnly;
-  } else {
+  bool knownVariables = false;
+  for (const auto v : {optim::DesignVariables::Both, optim::DesignVariables::Tied, optim::DesignVariables::PinionOnly,
+                       optim::DesignVariables::GearOnly}) {
+    if (variables == optim::variablesName(v)) {
+      relief.variables = v;
+      knownVariables = true;
+    }
+  }
+  if (!knownVariables) {
     r.problem(r.line("design.variables"), "design.variables", variables, "unknown choice", "one of both, tied, pinion, gear");
   }
   if (const Entry* e = r.find("design.shapes")) {
