@@ -100,12 +100,13 @@ if(GEAROPT_MPI)
   list(APPEND GEAROPT_DEPENDENCY_VERSIONS "MPI=${MPI_CXX_VERSION}")
 endif()
 
-# src/: the core (input, studies, the computation layer, the parallel runners, reports, the C++
-# facade) and, apart from it, the faces that need more: the command line (CLI11) and the Python
-# module (pybind11).
+# src/: the core (input, studies, the computation layer, the parallel runners, reports, the
+# explorer's page, the C++ facade) and, apart from it, the faces that need more: the command line
+# (CLI11), the Python module (pybind11) and the explorer's JavaScript bindings (em++ only,
+# scripts/build-explorer.sh).
 file(GLOB_RECURSE GEAROPT_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM GEAROPT_CORE_SOURCES ${PROJECT_SOURCE_DIR}/src/main.cpp)
-list(FILTER GEAROPT_CORE_SOURCES EXCLUDE REGEX "/src/(python|cli)/")
+list(FILTER GEAROPT_CORE_SOURCES EXCLUDE REGEX "/src/(python|cli|explorer/wasm)/")
 file(GLOB GEAROPT_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 # The git commit, found at every build (not only at configure time) by cmake/build_info.cmake; the
 # file is rewritten only when the commit or a version changes.
@@ -125,6 +126,12 @@ if(GEAROPT_MPI)
   target_compile_definitions(gearopt_core PRIVATE GEAROPT_MPI=1)
 endif()
 target_compile_options(gearopt_core PRIVATE ${GEAROPT_WARNINGS})
+# Where `gearopt explore` and `report` find the explorer's assets (WebAssembly module, chart
+# library, page), which scripts/build-explorer.sh writes there; GEAROPT_EXPLORER_DIR overrides it
+# at run time (docs/explore.md).
+set(GEAROPT_EXPLORER_ASSETS "${PROJECT_BINARY_DIR}/explorer" CACHE PATH "Folder of the relief explorer's built assets")
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/explorer/page.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             GEAROPT_EXPLORER_ASSETS="${GEAROPT_EXPLORER_ASSETS}")
 
 # The command line: CLI11 is its alone.
 add_library(gearopt_cli STATIC ${GEAROPT_CLI_SOURCES})
@@ -200,9 +207,11 @@ if(GEAROPT_BUILD_TESTS)
   add_dependencies(gearopt_tests gearopt)
   include(GoogleTest)
   # Every test ends within 10 minutes or fails: the slowest takes under a minute on a loaded 2-core
-  # machine and a few under the sanitizers; a hung one must not wait for CI's limit.
+  # machine and a few under the sanitizers; a hung one must not wait for CI's limit. Each test
+  # writes its XML report (with the figures RecordProperty records) into build/test-xml/, from
+  # which scripts/validation-page.py renders docs/validation.md.
   gtest_discover_tests(gearopt_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600)
+                       XML_OUTPUT_DIR ${PROJECT_BINARY_DIR}/test-xml PROPERTIES TIMEOUT 600)
 endif()
 
 if(GEAROPT_BUILD_BENCH)

@@ -2,13 +2,19 @@
 # The whole test suite on a fresh machine: installs every dependency (scripts/setup.sh --test),
 # builds everything in build/ (Release, warnings as errors: the executable, the tests, the
 # benchmarks, the Python module; with MPI, which outside mpirun runs as one process and whose
-# tests run `mpirun -n 2`), then runs
+# tests run `mpirun -n 2`) and the relief explorer's WebAssembly evaluator and page assets in
+# build/explorer/ (scripts/build-explorer.sh: em++, npm ci), then runs
 #   1. the C++ tests through ctest,
 #   2. the Python module's tests (pytest, tests/python/) with Debian's python3, each within its
-#      time limit (pytest-timeout) and the whole run within 20 minutes,
+#      time limit (pytest-timeout) and the whole run within 20 minutes; among them the explorer's:
+#      its WebAssembly evaluator under Node against the native build, and its page in headless
+#      Chromium,
 #   3. the installed package: cmake --install into a temporary prefix, examples/cpp/ built
 #      against it (scripts/test-package.sh),
-#   4. the Python example (examples/python/), headless, into results/python-example/.
+#   4. the Python example (examples/python/), headless, into results/python-example/,
+#   5. docs/validation.md regenerated from the tests' XML reports (scripts/validation-page.py):
+#      if the committed page was stale, the diff is printed, the page is rewritten and the test
+#      command fails at the end, so that a change that moves a figure is seen and committed.
 # Each step's time is printed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,10 +33,20 @@ build() {
   cmake --build build -j"$(nproc)"
 }
 step build build
+step explorer bash scripts/build-explorer.sh
+rm -rf build/test-xml  # each test writes its report here (CMakeLists.txt, XML_OUTPUT_DIR)
 step ctest ctest --test-dir build --output-on-failure -j"$(nproc)"
 # Each Python test has a limit of its own (tests/python/pytest.ini); the whole run has one too.
 step pytest timeout --kill-after=30 1200 env PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider \
-  tests/python
+  tests/python --junitxml=build/test-xml/pytest.xml
 step package bash scripts/test-package.sh
 step python-example env PYTHONPATH="$PWD/build/python" MPLBACKEND=Agg "$python" examples/python/harris_and_sweep.py
+validation=0 start=$SECONDS
+"$python" scripts/validation-page.py build/test-xml --out docs/validation.md || validation=$?
+times+=("validation-page: $((SECONDS - start)) s")
 printf 'test: %s\n' "${times[@]}"
+case $validation in
+  0) ;;
+  3) echo "test: docs/validation.md was stale: regenerated (the diff is above); review it and commit it" >&2; exit 1 ;;
+  *) echo "test: docs/validation.md could not be generated (the problems are above)" >&2; exit 1 ;;
+esac

@@ -14,6 +14,7 @@
 #include "src/analysis/arguments.hpp"
 #include "src/analysis/checks.hpp"
 #include "src/analysis/optimise.hpp"
+#include "src/explorer/explore.hpp"
 #include "src/io/display_units.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/schema.hpp"
@@ -469,6 +470,13 @@ Outputs comparisonOutputs(const ComparisonResult& result, const Destination& des
   r.seconds = secondsSince(destination.start);
   std::vector<report::OutputFile> pages = report::comparisonPages(r, folder, names, figures);
   const double reportSeconds = secondsSince(reportStart);
+  // The relief explorer beside the report, its designs loaded, when this build has it (src/explorer).
+  std::vector<explorer::PageDesign> explore;
+  for (const auto& d : r.designs) explore.push_back(explorer::reportDesign(d.title, d.modification, s.model.system.units));
+  std::string exploreNote;
+  const auto explorePage = explorer::reportPage(s.model.tree, s.model.system, s.modelPath, explore,
+                                                s.report.surveySpeeds.empty() ? s.speeds : s.report.surveySpeeds,
+                                                exploreNote);
 
   Json json = report::comparisonJson(r);
   Json run;
@@ -484,6 +492,7 @@ Outputs comparisonOutputs(const ComparisonResult& result, const Destination& des
   run["out_dir"] = absolutePath(folder);
   run["report_html"] = absolutePath(folder / names.html);
   run["report_md"] = absolutePath(folder / names.markdown);
+  run["explore_html"] = explorePage ? Json(absolutePath(folder / "explore.html")) : Json(nullptr);
   run["static_optimum_model"] = absolutePath(folder / names.staticModel);
   run["dynamic_optimum_model"] = absolutePath(folder / names.dynamicModel);
   if (r.robust) {
@@ -501,6 +510,7 @@ Outputs comparisonOutputs(const ComparisonResult& result, const Destination& des
   };
   std::vector<report::OutputFile> files = report::comparisonCsvFiles(r, folder, names);
   std::move(pages.begin(), pages.end(), std::back_inserter(files));
+  if (explorePage) files.push_back({folder / "explore.html", *explorePage});
   files.push_back({folder / names.staticModel,
                    modelYaml(result.staticDesign, "Static optimum (min PTP STE at the design torque)")});
   files.push_back({folder / names.dynamicModel,
@@ -522,7 +532,7 @@ Outputs comparisonOutputs(const ComparisonResult& result, const Destination& des
   files.push_back({folder / names.json, json.dump(2) + "\n"});
   out.document = std::move(json);
   out.files = std::move(files);
-  out.summary = report::comparisonSummary(r, folder);
+  out.summary = report::comparisonSummary(r, folder) + exploreNote + "\n";
   return out;
 }
 

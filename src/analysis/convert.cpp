@@ -4,7 +4,7 @@
 #include "src/io/unit_conversion.hpp"
 #include "src/io/units.hpp"
 #include "src/io/yaml_writer.hpp"
-#include "src/report/model_json.hpp"
+#include "src/io/model_document.hpp"
 
 namespace gearopt::analysis {
 
@@ -30,7 +30,7 @@ Outputs convertModel(io::LoadedModel model, const ConvertRequest& request, const
   if (!destination.folder.empty()) {
     out.files.push_back({destination.folder / (request.modelFile.stem().string() + ".yaml"), out.summary});
   }
-  out.document = report::systemJson(model.system);
+  out.document = io::modelDocument(model.system);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include "src/analysis/fit_profile.hpp"
 #include "src/analysis/optimise.hpp"
 #include "src/analysis/static.hpp"
+#include "src/io/model_document.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/overrides.hpp"
 #include "src/io/system_builder.hpp"
@@ -15,7 +16,6 @@
 #include "src/report/build_info.hpp"
 #include "src/report/dynamic_report.hpp"
 #include "src/report/harris_report.hpp"
-#include "src/report/model_json.hpp"
 #include "src/report/output_files.hpp"
 #include "src/report/static_report.hpp"
 #include "src/study/fitted_spread.hpp"
@@ -143,7 +143,7 @@ const std::string& Model::source() const { return impl_->source; }
 
 std::string Model::yaml() const { return io::writeYamlModel(impl_->loaded.tree, "Model " + impl_->fileName); }
 
-Document Model::json() const { return report::systemJson(impl_->loaded.system); }
+Document Model::json() const { return io::modelDocument(impl_->loaded.system); }
 
 Model loadModel(const fs::path& file, const LoadOptions& options) {
   io::LoadOptions load;

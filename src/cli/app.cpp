@@ -22,7 +22,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
   // A new command: its face (src/cli/NAME_command.cpp) and one line here.
   const std::vector<Command> commands = {staticCommand(app),   harrisCommand(app),     dynamicCommand(app),
                                          sweepCommand(app),    convertCommand(app),    optimiseCommand(app),
-                                         fitProfileCommand(app), reportCommand(app),   mapCommand(app)};
+                                         fitProfileCommand(app), reportCommand(app),   mapCommand(app),
+                                         exploreCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -15,5 +15,6 @@ Command optimiseCommand(CLI::App& app);
 Command fitProfileCommand(CLI::App& app);
 Command reportCommand(CLI::App& app);
 Command mapCommand(CLI::App& app);
+Command exploreCommand(CLI::App& app);
 
 }  // namespace gearopt::cli

@@ -11,6 +11,7 @@
 
 #include "models/errors.hpp"
 #include "src/cli/progress.hpp"
+#include "src/explorer/page.hpp"
 #include "src/report/plots.hpp"
 
 namespace gearopt::cli {
@@ -22,12 +23,14 @@ analysis::Destination Delivery::destination() const {
   return d;
 }
 
-io::LoadedModel ModelOptions::load() const {
+io::LoadOptions ModelOptions::loadOptions() const {
   io::LoadOptions load;
   load.overrides = sets;
   if (!mod.empty()) load.modFile = mod;
-  return io::loadModel(model, load);
+  return load;
 }
+
+io::LoadedModel ModelOptions::load() const { return io::loadModel(model, loadOptions()); }
 
 void addModelOptions(CLI::App* command, ModelOptions& options, bool analysis) {
   command->add_option("MODEL", options.model,
@@ -134,6 +137,9 @@ int guarded(std::ostream& err, const std::string& command, const std::function<i
   } catch (const NumericalFailure& error) {
     err << "numerical failure: " << error.what() << '\n';
     return kNumericalFailure;
+  } catch (const explorer::AssetsMissing& missing) {
+    err << "gearopt " << command << ": " << missing.what() << '\n';
+    return kNotBuilt;
   } catch (const parallel::BatchFailure& error) {
     err << "gearopt " << command << ": " << error.what() << '\n';
     return kInternalError;

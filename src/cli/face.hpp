@@ -24,7 +24,8 @@ class App;
 namespace gearopt::cli {
 
 // docs/contract.md exit codes (1 is an internal error, a bug: not in the contract's list).
-enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kNumericalFailure = 3 };
+// kNotBuilt: the command needs a part this build does not have (explore without its WebAssembly module).
+enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kNumericalFailure = 3, kNotBuilt = 4 };
 
 // What a command's face gets from the command line.
 struct Face {
@@ -57,6 +58,7 @@ struct ModelOptions {
   std::string mod;                // --mod FILE
   std::optional<std::string> plots;  // --plots all|none|LIST (analysis commands)
   Delivery delivery;
+  io::LoadOptions loadOptions() const;  // --set, --mod
   io::LoadedModel load() const;
 };
 
@@ -106,7 +108,7 @@ template <typename Compute>
 int runModelCommand(Face& face, const ModelOptions& options, bool interruptible, Compute&& compute);
 
 // Runs a command and turns its failures into the contract's messages and exit codes: InputError
-// and OutputError → 2, NumericalFailure → 3, a failing batch item (a bug) → 1 named by the
+// and OutputError → 2, NumericalFailure → 3, the explorer's assets missing → 4, a failing batch item (a bug) → 1 named by the
 // command, anything else → 1 (a bug).
 int guarded(std::ostream& err, const std::string& command, const std::function<int()>& body);
 

@@ -55,7 +55,7 @@ TEST(Api, SweepDocumentIsTheCommandLines) {
   EXPECT_EQ(withoutRun(api::sweepDocument(model, run)),
             cliJson({"sweep", casePath("TEST-1.yaml").string(), "--from", "3000", "--to", "4000", "--step", "500"}, dir));
   // Light load: speeds with no orbit, flagged, and the refinement's added speeds, as on the
-  // command line (one computation, cli::computeSweep); refine = false is --no-refine.
+  // command line (one computation, analysis::runSweep); refine = false is --no-refine.
   const api::SweepRun light = api::runSweep(model, {4000.0, 4600.0, 300.0}, 70.0);
   const api::Document doc = api::sweepDocument(model, light);
   EXPECT_EQ(withoutRun(doc), cliJson({"sweep", casePath("TEST-1.yaml").string(), "--from", "4000", "--to", "4600",
