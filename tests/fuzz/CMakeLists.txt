@@ -36,7 +36,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Pagmo REQUIRED)
 file(GLOB GEAROPT_FUZZ_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.cpp)
 file(GLOB GEAROPT_FUZZ_OPTIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/optim/*.cpp)
-list(REMOVE_ITEM GEAROPT_FUZZ_MODEL_SOURCES ${PROJECT_SOURCE_DIR}/models/fitted_profile.cpp)  # in gearopt_fuzz_io
+# The models gearopt_fuzz_io already holds.
+list(REMOVE_ITEM GEAROPT_FUZZ_MODEL_SOURCES ${PROJECT_SOURCE_DIR}/models/fitted_profile.cpp
+     ${PROJECT_SOURCE_DIR}/models/lead_modification.cpp ${PROJECT_SOURCE_DIR}/models/modification.cpp)
 set(GEAROPT_FUZZ_STUDY_SOURCES study_config study_reader search_sections map_section robust_sections map_outputs)
 list(TRANSFORM GEAROPT_FUZZ_STUDY_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/study/)
 list(TRANSFORM GEAROPT_FUZZ_STUDY_SOURCES APPEND .cpp)
