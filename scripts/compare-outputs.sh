@@ -30,6 +30,9 @@ fi
 new=${2:-build/gearopt}
 base=$(realpath "$base")
 new=$(realpath "$new")
+# Both binaries take the explorer's assets from the same folder, so that the report's explore.html
+# is compared too (neither writes it when the folder has no assets).
+export GEAROPT_EXPLORER_DIR=${GEAROPT_EXPLORER_DIR:-$root/build/explorer}
 
 # runs NAME ARGS...: each binary runs `gearopt ARGS --out OUT --json OUT/out.json --quiet` in its own
 # folder (from the repository root, so that the studies' relative model paths resolve).
