@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/face_spec.hpp"
@@ -38,6 +39,10 @@ enum class ModificationType {
   Digitised,     // Imod 4: roll angle / deviation table, linearly inter- and extrapolated
   Fitted,        // not in DANST: a smooth curve fitted to a chart (gearopt fit-profile)
 };
+
+// A modification type as models, studies and the JSON documents name it ("linear", "fitted", …);
+// the optimiser's shapes (optim::shapeName) and every reader and writer use it.
+std::string_view modificationTypeName(ModificationType type);
 
 // Where relief starts, the manual's Pmod: a percentage of the roll-angle length from the first
 // transition point to the tip (measured from the tip; 100 = starts at the transition point), or

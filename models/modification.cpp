@@ -38,4 +38,17 @@ double deviationAt(const Deviation& d, double roll) {
   return std::visit(Visitor{roll}, d);
 }
 
+std::string_view modificationTypeName(ModificationType type) {
+  switch (type) {
+    case ModificationType::None: return "none";
+    case ModificationType::Conventional: return "conventional";
+    case ModificationType::Linear: return "linear";
+    case ModificationType::Parabolic1: return "parabolic1";
+    case ModificationType::Parabolic2: return "parabolic2";
+    case ModificationType::Digitised: return "digitised";
+    case ModificationType::Fitted: return "fitted";
+  }
+  return "none";
+}
+
 }  // namespace gearopt

@@ -117,14 +117,7 @@ std::string ReliefProblem::variableName(int i) const {
   return who + (v.amount ? "_amount" : "_start_roll");
 }
 
-std::string_view shapeName(ReliefShape shape) {
-  switch (shape) {
-    case ReliefShape::Linear: return "linear";
-    case ReliefShape::Parabolic1: return "parabolic1";
-    case ReliefShape::Parabolic2: return "parabolic2";
-  }
-  return "linear";
-}
+std::string_view shapeName(ReliefShape shape) { return modificationTypeName(modificationType(shape)); }
 
 std::string shapesName(const std::array<ReliefShape, 2>& shapes, DesignVariables variables) {
   if (variables == DesignVariables::PinionOnly) return std::string(shapeName(shapes[0]));

@@ -150,7 +150,7 @@ ModelCheck checkModel(const FitRequest& options, const std::vector<GearFit>& fit
   check.written = folder / (modelPath.stem().string() + "-fitted.yaml");
   for (const auto& fit : fits) {
     const auto g = static_cast<std::size_t>(fit.chart->gear);
-    check.replaced.push_back(fit.name + " (was " + std::string(io::modificationTypeName(system.modification[g].type)) + ")");
+    check.replaced.push_back(fit.name + " (was " + std::string(modificationTypeName(system.modification[g].type)) + ")");
   }
   const std::string header = "Written by gearopt " + std::string(GEAROPT_VERSION) + " fit-profile from " +
                              check.name + ": the modification of the fitted gears\nfitted to " +

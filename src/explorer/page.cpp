@@ -159,7 +159,7 @@ std::string explorerPage(const PageInputs& in, const fs::path& assets) {
     if (!relief) {
       j = Json{{"type", nullptr}};
     }
-    j["model_type"] = std::string(io::modificationTypeName(in.system.modification[static_cast<std::size_t>(g)].type));
+    j["model_type"] = std::string(modificationTypeName(in.system.modification[static_cast<std::size_t>(g)].type));
     j["yaml"] = ownBlocks[static_cast<std::size_t>(g)];
     own.push_back(j);
   }

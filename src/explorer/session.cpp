@@ -13,7 +13,7 @@ namespace gearopt::explorer {
 
 namespace {
 
-// The reliefs the page's sliders set, named as in a model (io::modificationTypeName).
+// The reliefs the page's sliders set, named as in a model (modificationTypeName).
 constexpr ModificationType kReliefTypes[] = {ModificationType::None, ModificationType::Linear,
                                              ModificationType::Parabolic1, ModificationType::Parabolic2};
 constexpr std::pair<const char*, ReliefStart::Kind> kStartKeys[] = {{"start_roll_deg", ReliefStart::Kind::RollAngle},
@@ -41,7 +41,7 @@ ModificationSpec reliefSpec(UnitSystem units, int gear, const std::string& type,
   ModificationSpec spec;
   bool known = false;
   for (const ModificationType value : kReliefTypes) {
-    if (type == io::modificationTypeName(value)) {
+    if (type == modificationTypeName(value)) {
       spec.type = value;
       known = true;
     }

@@ -27,7 +27,7 @@ nlohmann::ordered_json gearJson(const GearSpec& g) {
 }
 
 // The choices of the document, each value with its name: the writer and the reader use the same
-// tables (the modification types named by the model's own, io::modificationTypeName).
+// tables (the modification types named by the model's own, modificationTypeName).
 std::pair<ModificationType, const char*> typeEntry(ModificationType type) {
   return {type, modificationTypeName(type).data()};
 }

@@ -322,17 +322,4 @@ std::string expectedText(const KeySpec& spec, UnitSystem units) {
   return {};
 }
 
-std::string_view modificationTypeName(ModificationType type) {
-  switch (type) {
-    case ModificationType::None: return "none";
-    case ModificationType::Conventional: return "conventional";
-    case ModificationType::Linear: return "linear";
-    case ModificationType::Parabolic1: return "parabolic1";
-    case ModificationType::Parabolic2: return "parabolic2";
-    case ModificationType::Digitised: return "digitised";
-    case ModificationType::Fitted: return "fitted";
-  }
-  return "none";
-}
-
 }  // namespace gearopt::io

@@ -60,9 +60,6 @@ std::vector<std::string> sectionChildren(std::string_view section);
 // "an integer ≥ 5", "one of none, linear, ...".
 std::string expectedText(const KeySpec& spec, UnitSystem units);
 
-// A modification type as models, studies and the JSON documents name it ("linear", "fitted", …).
-std::string_view modificationTypeName(ModificationType type);
-
 // "pinion" and "gear", the order of GearSystem::modification and every per-gear array.
 inline constexpr std::string_view kGearNames[2] = {"pinion", "gear"};
 

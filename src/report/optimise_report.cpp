@@ -29,7 +29,7 @@ Json gearJson(const optim::ShapeRun& run, const Modification& fixed, const GearS
     j["start_roll_deg"] = relief->startRoll * kDegPerRad;
     j["amount_m"] = relief->amount;
   }
-  j["shape"] = io::modificationTypeName(system.modification[static_cast<std::size_t>(g)].type);
+  j["shape"] = modificationTypeName(system.modification[static_cast<std::size_t>(g)].type);
   j["designed"] = false;
   return j;
 }

@@ -91,11 +91,11 @@ Json reliefJson(const Modification& mod, const GearSystem& system, int gear, boo
     j["start_roll_deg"] = relief->startRoll * kDegPerRad;
     j["amount_m"] = relief->amount;
     j["shape"] = designed ? std::string(optim::shapeName(relief->shape))
-                          : std::string(io::modificationTypeName(system.modification[g].type));
+                          : std::string(modificationTypeName(system.modification[g].type));
   } else if (std::holds_alternative<NoDeviation>(mod.gear[g])) {
     j["shape"] = "none";
   } else {
-    j["shape"] = designed ? "none" : std::string(io::modificationTypeName(system.modification[g].type));
+    j["shape"] = designed ? "none" : std::string(modificationTypeName(system.modification[g].type));
   }
   j["designed"] = designed;
   return j;
