@@ -206,10 +206,10 @@ if(GEAROPT_BUILD_TESTS)
     GEAROPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(gearopt_tests gearopt)
   include(GoogleTest)
-  # Every test ends within 10 minutes or fails: the slowest takes under a minute on a loaded 2-core
-  # machine and a few under the sanitizers; a hung one must not wait for CI's limit. Each test
-  # writes its XML report (with the figures RecordProperty records) into build/test-xml/, from
-  # which scripts/validation-page.py renders docs/validation.md.
+  # Each test writes its XML report (with the figures RecordProperty records) into build/test-xml/,
+  # from which scripts/validation-page.py renders docs/validation.md. Each test has 600 s (the
+  # longest take about 30 s in Release at load, a few minutes under the sanitizers): a hung test fails
+  # instead of holding the run until CI's limit.
   gtest_discover_tests(gearopt_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
                        XML_OUTPUT_DIR ${PROJECT_BINARY_DIR}/test-xml PROPERTIES TIMEOUT 600)
 endif()

@@ -30,7 +30,8 @@ struct DriveMode {
 };
 
 // The three flexible modes of the undamped 4-DOF system with the mean mesh stiffness, ascending
-// (the rigid-body mode left out). dampingRatio is left 0 here.
+// (the rigid-body mode left out); for the gear-pair model its one mode,
+// ω² = k̄ (R_b1²/J₁ + R_b2²/J₂). dampingRatio is left 0 here.
 std::vector<DriveMode> driveModes(const GearSystem& system, const MeshGeometry& geometry, double meanMeshStiffness);
 
 // Natural frequencies (Hz) of the same, ascending.
@@ -52,8 +53,15 @@ std::vector<double> harmonicResonanceSpeeds(int pinionTeeth, double naturalFrequ
 // The drive train.
 
 // The constant part of the model: inertias, shafts, damping, friction law, solution settings.
+//
+// The gear-pair model (DriveModel::GearPair) keeps the four coordinates so that one integrator,
+// one steady-state solver and one set of outputs serve both: the motor coordinate moves with the
+// pinion and the load coordinate with the gear (q₀ ≡ q₁, q₃ ≡ q₂: no shafts), the motor torque
+// acts on the pinion and the load torque on the gear, J_M = J_L = 0 and the shaft stiffnesses and
+// damping are zero. Its one flexible mode is the gear-pair mode.
 struct DriveTrain {
-  std::array<double, 4> inertia{};  // J_M, J_1, J_2, J_L, kg·m²
+  DriveModel model = DriveModel::FourDof;
+  std::array<double, 4> inertia{};  // J_M, J_1, J_2, J_L, kg·m² (J_M = J_L = 0 for the gear pair)
   double inputShaftStiffness = 0.0;   // N·m/rad
   double outputShaftStiffness = 0.0;
   // Shaft damping as a modal damping matrix (N·m·s/rad, row-major 4 × 4, torques = −C q̇): every

@@ -63,6 +63,11 @@ struct DynamicResult {
   double transmittedLoad = 0.0;               // W = T₁/R_b1, N
   double dynamicFactor = 0.0;                 // maxDynamicLoad / maxStaticLoad (the manual's 1/Kv)
   double dynamicLoadFactor = 0.0;             // maxDynamicLoad / W (NASA's dynamic studies)
+  // Max over the orbit (or the window) of the total dynamic mesh torque on the pinion,
+  // R_b1 (Σ λ_j W_j − W_coast), between the time steps too, over the applied torque T₁ (MODEL.md
+  // §10): 1 for a rigid mesh, above 1 where the mesh rings.
+  double maxDynamicMeshTorque = 0.0;          // N·m
+  double dynamicMeshTorqueFactor = 0.0;
   // The peak tooth load of each mesh period observed: its 99th percentile (nearest rank), its
   // smallest and its spread (largest − smallest)/largest.
   double periodPeakP99 = 0.0;                 // N
@@ -98,7 +103,34 @@ struct DynamicResult {
   double floquetMultiplier = std::numeric_limits<double>::quiet_NaN();  // see SteadyState
   bool refined = false;                       // a speed a survey added around a peak or resonance
   WarmStart next;                             // for the next speed or design
+  // The state at the end of everything integrated here (the orbit's start again for an orbit, the
+  // end of the window otherwise, after the Poincaré periods if any) and its load torque: where a
+  // continuation's next speed starts. Valid whenever the result is finite.
+  WarmStart end;
+  // The Poincaré section (DynamicOptions::poincarePeriods): DTE (λ = R_b1 q₁ − R_b2 q₂, the
+  // rotation-invariant mesh approach) and its rate at the start of each mesh period, m and m/s.
+  std::vector<double> poincareDte;
+  std::vector<double> poincareDteRate;
+  // What the section shows: k ≥ 1 for a motion whose samples repeat every k periods (k ≤
+  // kMaxPoincarePeriod; period-1 is one point), 0 for a cloud (quasi-periodic or chaotic), −1 when
+  // no section was recorded.
+  int poincarePeriod = -1;
+  // The phase portrait (DynamicOptions::portrait): DTE and its rate at every mesh position over
+  // the Poincaré periods.
+  std::vector<double> portraitDte;
+  std::vector<double> portraitDteRate;
 };
+
+// The longest repetition the Poincaré section is searched for (docs/bifurcation.md).
+inline constexpr int kMaxPoincarePeriod = 16;
+// The period k ≥ 1 of Poincaré samples (DTE and rate, same length): the smallest k ≤
+// kMaxPoincarePeriod with |x_i − x_{i+k}| ≤ tolerance·scale for every sample (DTE scaled by
+// `dteScale`, rate by `rateScale`), 0 for none (a cloud). Fewer than 2k samples cannot show period
+// k; −1 for no samples.
+int poincarePeriodOf(const std::vector<double>& dte, const std::vector<double>& rate, double dteScale,
+                     double rateScale, double tolerance = 1e-4);
+// The response name of a Poincaré period: "period-k", or "aperiodic" for 0.
+std::string poincareResponseName(int period);
 
 // The steady-state response at pinion speed `rpm`. Numerical trouble is reported in the result
 // (`response`, `finite`), never thrown; ModelError for an impossible request (non-positive

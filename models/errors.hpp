@@ -6,6 +6,7 @@
 // turn it into an InputError that points at the model file.)
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,27 +18,41 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Every problem found in one input (model file, .MOD profile, study, --set options, arguments),
-// each already formatted as `FILE:LINE: FIELD = VALUE: what is wrong (expected …)`; what() joins
-// them by newlines.
-class InputError : public Error {
- public:
-  explicit InputError(std::vector<std::string> messages);
-  explicit InputError(const std::string& message) : InputError(std::vector<std::string>{message}) {}
-  const std::vector<std::string>& messages() const { return messages_; }
-
- private:
-  std::vector<std::string> messages_;
-};
-
 inline std::string joinedLines(const std::vector<std::string>& lines) {
   std::string text;
   for (const auto& line : lines) text += (text.empty() ? "" : "\n") + line;
   return text;
 }
 
-inline InputError::InputError(std::vector<std::string> messages)
-    : Error(joinedLines(messages)), messages_(std::move(messages)) {}
+// Every problem found in one input (model file, .MOD profile, study, --set options, arguments),
+// each already formatted as `FILE:LINE: FIELD = VALUE: what is wrong (expected …)`; what() joins
+// them by newlines.
+class InputError : public Error {
+ public:
+  // At most this many messages are kept, then one line saying how many more there were (a file of
+  // thousands of unknown keys: the first problems say what is wrong).
+  static constexpr std::size_t kMaxMessages = 100;
+
+  explicit InputError(std::vector<std::string> messages) : InputError(capped(std::move(messages)), Capped{}) {}
+  explicit InputError(const std::string& message) : InputError(std::vector<std::string>{message}) {}
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  struct Capped {};
+  InputError(std::vector<std::string> messages, Capped)
+      : Error(joinedLines(messages)), messages_(std::move(messages)) {}
+  static std::vector<std::string> capped(std::vector<std::string> messages) {
+    if (messages.size() > kMaxMessages) {
+      const std::size_t more = messages.size() - kMaxMessages;
+      messages.resize(kMaxMessages);
+      messages.push_back("(and " + std::to_string(more) + " more problems; the first " + std::to_string(kMaxMessages) +
+                         " are shown)");
+    }
+    return messages;
+  }
+
+  std::vector<std::string> messages_;
+};
 
 // A result the physics could not deliver: a solution that did not converge, NaN or infinity. A
 // search stops and reports it; the command line exits with 3.

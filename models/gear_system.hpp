@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "models/bevel.hpp"
 #include "models/face_spec.hpp"
 
 namespace gearopt {
@@ -97,8 +98,22 @@ struct ModificationSpec {
   ModificationType type = ModificationType::None;
   ReliefStart start;
   double amount = 0.0;                 // m at the tip (ignored for Conventional and Digitised)
+  // Root relief with the tip-relief types (Linear, Parabolic1, Parabolic2): the same shape from
+  // rootStartRoll down to the root form point, where it reaches rootAmount; 0 = none.
+  double rootStartRoll = 0.0;          // rad, the gear's own roll angle
+  double rootAmount = 0.0;             // m at the root form point
   std::vector<DigitisedPoint> points;  // Digitised only, increasing roll angle
   FittedModification fitted;           // Fitted only
+};
+
+// The allowable stress numbers of a gear's material (ISO 6336-5), for the safety factors of
+// models/safety_factors.hpp: given as numbers or by the name of an ISO 6336-5 grade
+// (kIsoMaterials there). 0 = not given (that safety factor is not computed).
+struct MaterialAllowables {
+  std::string name;           // the ISO 6336-5 grade named, empty when the numbers were given
+  double bendingLimit = 0.0;  // σ_F,lim, Pa: the nominal stress number for bending (ISO 6336-3)
+  double contactLimit = 0.0;  // σ_H,lim, Pa: the allowable stress number for contact (ISO 6336-2)
+  bool any() const { return bendingLimit > 0.0 || contactLimit > 0.0; }
 };
 
 struct GearSpec {
@@ -114,6 +129,7 @@ struct GearSpec {
   // Profile shift x of the generating cutter (positive = withdrawn), in modules. A DANST-PC hob
   // offset e gives the pinion e/m and the gear −e/m.
   double profileShift = 0.0;
+  MaterialAllowables material;
 };
 
 enum class Lubrication { Buckingham, EHD };
@@ -126,6 +142,12 @@ enum class Elasticity { Auto, PlaneStress, PlaneStrain };
 // with O'Donnell's constants (DANST's), or the Sainsot–Velex–Duverger (2004) fits for a body held
 // at its bore (GearSpec::boreRadius; 0 = kDefaultBoreToRoot of the root radius).
 enum class Foundation { Cornell, Sainsot };
+
+// The torsional model of the dynamic solution (MODEL.md §5): DANST's 4-DOF drive train (motor,
+// pinion, gear, load, two shafts), or the gear pair alone (pinion and gear inertias, constant input
+// torque on the pinion and the braking torque that balances it on the gear, no shafts), as
+// nonlinear gear-dynamics studies use it.
+enum class DriveModel { FourDof, GearPair };
 constexpr double kDefaultBoreToRoot = 0.5;
 
 struct GearSystem {
@@ -168,7 +190,8 @@ struct GearSystem {
   double shaftDampingRatio = 0.02;  // not in the legacy format; MODEL.md §5 default
   double lubricantViscosity = 0.01;  // Pa·s (10 cP), EHD friction only; not in the legacy format
 
-  // Drive train (4-DOF model).
+  // Drive train. The gear-pair model uses none of the four values below.
+  DriveModel driveModel = DriveModel::FourDof;
   double motorInertia = 0.0;          // kg·m²
   double loadInertia = 0.0;           // kg·m²
   double inputShaftStiffness = 0.0;   // N·m/rad
@@ -191,6 +214,10 @@ struct GearSystem {
   std::array<ModificationSpec, 2> modification;  // [0] pinion, [1] gear
   // Helix, lead modifications, misalignment, measured topography (MODEL.md §9).
   FaceSpec face;
+  // A straight bevel pair (MODEL.md §9, models/bevel_mesh.hpp): when active, the spur fields above
+  // hold the equivalent spur pair at the mean cone distance over the whole face (what the
+  // plausibility checks see), and the solution runs on the Tredgold slices of `bevel`.
+  BevelPair bevel;
 
   // The manual's 13 plot codes (lines 36-48) and output device (line 50), carried for the
   // plotting stage.

@@ -51,9 +51,10 @@ struct HelicalMesh {
 // every position: docs/modelling-choices.md).
 HelicalMesh buildHelicalGeometry(const GearSystem& system);
 
-// The analyses of one spur mesh (static tables, dynamics) do not see the face: until the slice
-// model carries them, a helix, lead modifications, misalignment or a measured topography are
-// refused there with a ModelError naming the first such key, rather than silently dropped.
+// The analyses of one spur mesh (static tables, dynamics) do not see the face: a helix, lead
+// modifications, misalignment or a measured topography are refused there with a ModelError naming
+// the first such key, rather than silently dropped. The face is the slice model's
+// (models/helical_static.hpp), whose slices are plain spur faces.
 void requireSpurFace(const GearSystem& system);
 
 // The helical quantities of `system` whose transverse section has geometry `transverse`.
@@ -77,7 +78,7 @@ std::vector<FaceSlice> faceSlices(const GearSystem& system, const HelicalGeometr
 // b/N, its elasticity decided for the whole face (plane strain for b ≥ 5 m_n, as for the pair),
 // the torque its share T/N of a uniform load, and a plain spur face, the face's own effects being
 // the slices' stagger and separation.
-GearSystem sliceSystem(const GearSystem& system, int slices);
+GearSystem faceSliceSystem(const GearSystem& system, int slices);
 
 // --- Contact lines of an ideal helical mesh -------------------------------------------------------
 // The plane of action holds the zone of contact, ε_α p_bt long and b wide; the contact lines cross

@@ -1,6 +1,8 @@
 // Profile modifications as deviation curves δ(ε) ≥ 0 of a gear's own roll angle (MODEL.md §2).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <variant>
 #include <vector>
@@ -18,7 +20,36 @@ struct TipRelief {
   double tipRoll = 0.0;
   double amount = 0.0;
   ReliefShape shape = ReliefShape::Linear;
+  // Inline: the static solve evaluates it at every contact cell of every design.
+  double at(double roll) const {
+    if (roll <= startRoll || amount == 0.0) return 0.0;
+    const double u = std::min(1.0, (roll - startRoll) / (tipRoll - startRoll));
+    switch (shape) {
+      case ReliefShape::Linear: return amount * u;
+      case ReliefShape::Parabolic1: return amount * u * u;
+      case ReliefShape::Parabolic2: return amount * (1.0 - std::sqrt(1.0 - u));
+    }
+    return 0.0;
+  }
+};
+
+// Root relief from startRoll down to formRoll, the root form point (where the involute meets the
+// fillet): δ = A·f(u), u = (ε_s − ε)/(ε_s − ε_form), f as for tip relief; u is clamped to [0, 1]
+// (no relief above the start, A at and below the form point, which contact extension can reach).
+struct RootRelief {
+  double startRoll = 0.0;
+  double formRoll = 0.0;
+  double amount = 0.0;
+  ReliefShape shape = ReliefShape::Linear;
   double at(double roll) const;
+};
+
+// Tip and root relief of one flank, the profile modification a relief study designs (either
+// amount may be 0). The two never overlap: the root relief starts below the tip relief.
+struct ProfileRelief {
+  TipRelief tip;
+  RootRelief root;
+  double at(double roll) const { return tip.at(roll) + root.at(roll); }
 };
 
 // Digitised chart: linear interpolation, linear extrapolation beyond the ends (the manual's
@@ -40,8 +71,12 @@ struct NoDeviation {
   double at(double) const { return 0.0; }
 };
 
-using Deviation =
-    std::variant<NoDeviation, TipRelief, PiecewiseLinearProfile, std::shared_ptr<const DeviationCurve>>;
+using Deviation = std::variant<NoDeviation, TipRelief, PiecewiseLinearProfile, std::shared_ptr<const DeviationCurve>,
+                               ProfileRelief>;
+
+// The tip relief of a deviation that has one (TipRelief, or ProfileRelief's tip part), else null.
+const TipRelief* tipReliefOf(const Deviation& d);
+TipRelief* tipReliefOf(Deviation& d);
 
 double deviationAt(const Deviation& d, double roll);
 

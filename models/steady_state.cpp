@@ -54,17 +54,28 @@ class Shooter {
         rateScale_(rateScale),
         torqueScale_(std::max(std::abs(loadTorque), 1e-12)),
         momentumScale_(gauge.modalInertia() * rateScale),
-        k_(k) {}
+        k_(k),
+        gearPair_(integ.drive().model == DriveModel::GearPair) {}
 
+  // The gear-pair model's motor and load coordinates move with the gears (DriveTrain): their
+  // unknowns (0, 2, 3, 6) are not read by unpack() and pack to 0, so each has the equation
+  // z_i = 0 (a −1 on the Jacobian's diagonal, a Floquet multiplier 0) and the Newton iteration
+  // solves the gear pair's own four unknowns.
   Vec8 pack(const TorsionalState& y, double tl) const {
     Vec8 z;
     z << y.q[0] / angleScale_, y.q[2] / angleScale_, y.q[3] / angleScale_, y.v[0] / rateScale_, y.v[1] / rateScale_,
         y.v[2] / rateScale_, y.v[3] / rateScale_, tl / torqueScale_;
+    if (gearPair_) z(0) = z(2) = z(3) = z(6) = 0.0;
     return z;
   }
   void unpack(const Vec8& z, TorsionalState& y, double& tl) const {
-    y.q = {z(0) * angleScale_, 0.0, z(1) * angleScale_, z(2) * angleScale_};
-    y.v = {z(3) * rateScale_, z(4) * rateScale_, z(5) * rateScale_, z(6) * rateScale_};
+    if (gearPair_) {
+      y.q = {0.0, 0.0, z(1) * angleScale_, z(1) * angleScale_};
+      y.v = {z(4) * rateScale_, z(4) * rateScale_, z(5) * rateScale_, z(5) * rateScale_};
+    } else {
+      y.q = {z(0) * angleScale_, 0.0, z(1) * angleScale_, z(2) * angleScale_};
+      y.v = {z(3) * rateScale_, z(4) * rateScale_, z(5) * rateScale_, z(6) * rateScale_};
+    }
     tl = z(7) * torqueScale_;
   }
   Vec8 residual(const Vec8& z, PeriodTrace* trace) {
@@ -88,6 +99,7 @@ class Shooter {
   const Gauge& gauge_;
   double angleScale_, rateScale_, torqueScale_, momentumScale_;
   int k_;
+  bool gearPair_;
   int periods_ = 0;
 };
 
@@ -209,6 +221,26 @@ ShootResult shoot(const TorsionalIntegrator& integ, const Gauge& gauge, Torsiona
   return out;
 }
 
+// The smallest period d dividing k after which an orbit of k periods repeats: shooting over k
+// periods also converges to an orbit of fewer (a period-1 orbit is an orbit of 2 periods too),
+// which must not be reported as a subharmonic. States are compared on the gauge's relative
+// coordinates within 100 × the shooting tolerance (a true subharmonic's points differ by the
+// motion's own size).
+int minimalPeriod(const TorsionalIntegrator& integ, const Gauge& gauge, const TorsionalState& start, double loadTorque,
+                  int k, double angleScale, double rateScale, double tolerance) {
+  TorsionalState origin = start;
+  gauge.normalise(origin);
+  const std::array<double, 7> first = gauge.relative(origin, angleScale, rateScale);
+  TorsionalState y = origin;
+  for (int d = 1; d < k; ++d) {
+    integ.period(y, loadTorque);
+    gauge.normalise(y);
+    if (k % d != 0) continue;
+    if (maxAbsDifference(gauge.relative(y, angleScale, rateScale), first) <= 100.0 * tolerance) return d;
+  }
+  return k;
+}
+
 }  // namespace
 
 std::string responseName(ResponseType type, int orbitPeriods) {
@@ -226,7 +258,10 @@ SteadyState findSteadyState(const TorsionalIntegrator& integ, const TorsionalSta
                             const DynamicOptions& options, PeriodTrace* trace) {
   const DriveTrain& drive = integ.drive();
   const Gauge gauge = detail::gaugeOf(drive);
-  const auto [angleScale, rateScale] = detail::stateScales(integ, deflectionScale);
+  // Plain variables, not a structured binding: the orbit lambda below captures them (clang 14,
+  // which builds the explorer, does not capture structured bindings).
+  const detail::StateScales scales = detail::stateScales(integ, deflectionScale);
+  const double angleScale = scales.angle, rateScale = scales.rate;
   const double nominal = integ.nominalLoadTorque();
   SteadyState ss;
   if (!drive.damping) {
@@ -248,6 +283,7 @@ SteadyState findSteadyState(const TorsionalIntegrator& integ, const TorsionalSta
   const double startTorque = warm ? warm->loadTorque : nominal;
   ss.warmStarted = warm != nullptr;
   const auto orbit = [&](const ShootResult& s, int k) {
+    if (k > 1) k = minimalPeriod(integ, gauge, s.start, s.loadTorque, k, angleScale, rateScale, options.tolerance);
     ss.response = k == 1 ? ResponseType::Periodic : ResponseType::Subharmonic;
     ss.orbitPeriods = k;
     ss.start = s.start;
@@ -282,8 +318,10 @@ SteadyState findSteadyState(const TorsionalIntegrator& integ, const TorsionalSta
       ss.traced = first.traced;
       return ss;
     }
-    if (warm) {
-      // A neighbour's orbit may belong to another branch: try once from the static state.
+    if (warm && !options.continuation) {
+      // A neighbour's orbit may belong to another branch: try once from the static state. A
+      // continuation does not: the motion reached from the previous speed's state is the answer,
+      // and the transient below starts there (`initial`).
       const ShootResult cold = shoot(integ, gauge, initial, nominal, angleScale, rateScale, options.tolerance,
                                      std::max(1, drive.maxPeriods - ss.periods), 1, nullptr, trace);
       ss.periods += cold.periods;
@@ -302,8 +340,10 @@ SteadyState findSteadyState(const TorsionalIntegrator& integ, const TorsionalSta
   // orbit, which integration would otherwise sit on. The load torque follows the mean friction
   // torque period by period.
   const bool unstable = std::isfinite(first.floquetMultiplier) && first.floquetMultiplier >= 1.0;
-  const bool fromShooting =
-      options.shooting && !unstable && std::isfinite(first.loadTorque) && std::isfinite(first.start.v[1]);
+  // A continuation integrates from the previous speed's state: Newton's iterate may have headed
+  // for another of coexisting motions.
+  const bool fromShooting = options.shooting && !unstable && !options.continuation &&
+                            std::isfinite(first.loadTorque) && std::isfinite(first.start.v[1]);
   TorsionalState y = fromShooting ? first.start : initial;
   double tl = fromShooting ? first.loadTorque : nominal;
   ss.method = SteadyStateMethod::Integration;

@@ -51,6 +51,17 @@ struct DynamicOptions {
   double tolerance = 1e-7;
   const WarmStart* warm = nullptr;  // start from a neighbouring solution (sweeps, objectives)
   bool spectra = true;              // false: leave the spectra empty (objectives need none)
+  // Continuation (MODEL.md §10; models/continuation.hpp): `warm` is the previous speed's final
+  // state and the motion must be the one reached from it. Shooting still starts there, but when it
+  // finds no attracting orbit the transient is integrated from that state, never restarted from
+  // the static one (which could land on another of coexisting motions).
+  bool continuation = false;
+  // After the statistics, integrate this many further mesh periods and record the Poincaré
+  // section (DTE and its rate once per mesh period, at the start of each period); 0 = none.
+  int poincarePeriods = 0;
+  // With poincarePeriods: also record the trajectory (DTE and its rate at every mesh position)
+  // over those periods, the phase portrait.
+  bool portrait = false;
 };
 
 enum class SteadyStateMethod { Shooting, Integration };

@@ -41,16 +41,21 @@ DynamicMesh buildDynamicMesh(const MeshTables& t, const StaticResult& modified, 
   m.stePtp = modified.stePtp;
   m.maxStaticFilletStress = modified.maxFilletStress;
 
+  m.coastStiffness = coastMeshStiffness(t.geometry, unmodified.meshStiffness);
+  return m;
+}
+
+std::vector<double> coastMeshStiffness(const MeshGeometry& g, const std::vector<double>& unmodifiedStiffness) {
   // The coast flanks of a tooth pair meet on the mirrored line of action. For the pinion tooth
   // whose drive flank touches at s, its coast flank touches at roll angle 2(φ′ + β_b) − s/R_b1
   // (β_b the half tooth angle at the base circle), modulo one base pitch: the coast mesh runs
   // the drive mesh backwards with that phase. The coast flanks are unmodified, so their
   // stiffness is that of the unmodified gears' drive flanks at the mirrored position.
-  const MeshGeometry& g = t.geometry;
+  const int M = static_cast<int>(unmodifiedStiffness.size());
   const double rb1 = g.pinion.baseRadius;
   const double beta = g.pinion.involuteHalfAngle(rb1);
   const double mirror = rb1 * 2.0 * (g.operatingPressureAngle + beta);
-  m.coastStiffness.assign(static_cast<std::size_t>(M), 0.0);
+  std::vector<double> coast(static_cast<std::size_t>(M), 0.0);
   for (int k = 0; k < M; ++k) {
     const double s = g.sStart + g.basePitch * k / M;
     double x = (mirror - s - g.sStart) / g.basePitch;
@@ -58,11 +63,11 @@ DynamicMesh buildDynamicMesh(const MeshTables& t, const StaticResult& modified, 
     const int k0 = std::min(static_cast<int>(std::floor(x)), M - 1);
     const int k1 = (k0 + 1) % M;
     const double f = x - k0;
-    const double ka = unmodified.meshStiffness[static_cast<std::size_t>(k0)];
-    const double kb = unmodified.meshStiffness[static_cast<std::size_t>(k1)];
-    m.coastStiffness[static_cast<std::size_t>(k)] = ka + f * (kb - ka);
+    const double ka = unmodifiedStiffness[static_cast<std::size_t>(k0)];
+    const double kb = unmodifiedStiffness[static_cast<std::size_t>(k1)];
+    coast[static_cast<std::size_t>(k)] = ka + f * (kb - ka);
   }
-  return m;
+  return coast;
 }
 
 int stepsPerPeriod(const DriveTrain& drive, int positions, double fm) {
@@ -93,11 +98,15 @@ void buildExcitation(const DynamicMesh& m, int steps, MeshExcitation& x) {
   x.pinionStressPerLoad.assign(n, 0.0);
   x.gearStressPerLoad.assign(n, 0.0);
   x.coastStiffness.assign(static_cast<std::size_t>(instants), 0.0);
+  x.pairArmScale = m.pairArmScale;
+  x.pairFaceWidth = m.pairFaceWidth;
+  const int perSlice = m.slicePairs > 0 ? m.slicePairs : P;
   const bool stress = m.pinionStressPerLoad.size() == m.stiffness.size();
-  // Sample (pair p, position k) with k = M meaning the next cycle: pair p − 1 at position 0.
+  // Sample (pair p, position k) with k = M meaning the next cycle: pair p − 1 (of the same slice)
+  // at position 0.
   auto index = [&](int p, int k) -> long {
     if (k < M) return static_cast<long>(p) * M + k;
-    if (p == 0) return -1;
+    if (p % perSlice == 0) return -1;
     return static_cast<long>(p - 1) * M;
   };
   for (int i = 0; i < instants; ++i) {
@@ -208,10 +217,14 @@ void TorsionalIntegrator::forces(const Point& x, const TorsionalState& y, double
       load = std::max(0.0, k * (approach[j] + dampingPerStiffness * rate[j]));
       meshForce += x.lambda[j] * load;
       if (friction && load > 0.0) {
-        // Sliding and rolling (sum) velocities from the radii of curvature ρ₁ = s, ρ₂ = C sin φ′ − s.
-        const double rho1 = x.s[j], rho2 = d.lineOfActionLength - x.s[j];
+        // Sliding and rolling (sum) velocities from the radii of curvature ρ₁ = s, ρ₂ = C sin φ′ − s
+        // (a slice's scaled by its c).
+        const auto ju = static_cast<std::size_t>(j);
+        const double c = excitation_.pairArmScale.empty() ? 1.0 : excitation_.pairArmScale[ju];
+        const double rho1 = c * x.s[j], rho2 = c * (d.lineOfActionLength - x.s[j]);
         const double vs = rho1 * w1 - rho2 * w2, vt = rho1 * w1 + rho2 * w2;
-        mu = frictionCoefficient(d.lubrication, {std::abs(vs), vt, load, d.faceWidth, d.lubricantViscosity});
+        const double width = excitation_.pairFaceWidth.empty() ? d.faceWidth : excitation_.pairFaceWidth[ju];
+        mu = frictionCoefficient(d.lubrication, {std::abs(vs), vt, load, width, d.lubricantViscosity});
         const double force = smoothedSign(vs, vt) * mu * load;
         tf1 -= force * rho1;
         tf2 += force * rho2;
@@ -227,20 +240,30 @@ void TorsionalIntegrator::forces(const Point& x, const TorsionalState& y, double
   const double yCoast = -X - d.normalBacklash;
   if (yCoast > 0.0 && x.coastStiffness > 0.0) coast = std::max(0.0, x.coastStiffness * yCoast - d.meshDamping * Xd);
 
-  const double ts1 = d.inputShaftStiffness * (y.q[0] - y.q[1]);
-  const double ts2 = d.outputShaftStiffness * (y.q[2] - y.q[3]);
-  const auto& C = d.shaftDamping;
-  std::array<double, 4> damp;
-  for (std::size_t r = 0; r < 4; ++r) {
-    damp[r] = C[4 * r] * y.v[0] + C[4 * r + 1] * y.v[1] + C[4 * r + 2] * y.v[2] + C[4 * r + 3] * y.v[3];
+  if (d.model == DriveModel::GearPair) {
+    // The gear pair alone: the motor torque on the pinion, the load torque on the gear; the motor
+    // and load coordinates move with them (DriveTrain).
+    a[1] = (d.motorTorque - rb1 * meshForce + rb1 * coast + tf1) / d.inertia[1];
+    a[2] = (rb2 * meshForce - rb2 * coast + tf2 - loadTorque) / d.inertia[2];
+    a[0] = a[1];
+    a[3] = a[2];
+  } else {
+    const double ts1 = d.inputShaftStiffness * (y.q[0] - y.q[1]);
+    const double ts2 = d.outputShaftStiffness * (y.q[2] - y.q[3]);
+    const auto& C = d.shaftDamping;
+    std::array<double, 4> damp;
+    for (std::size_t r = 0; r < 4; ++r) {
+      damp[r] = C[4 * r] * y.v[0] + C[4 * r + 1] * y.v[1] + C[4 * r + 2] * y.v[2] + C[4 * r + 3] * y.v[3];
+    }
+    a[0] = (d.motorTorque - ts1 - damp[0]) / d.inertia[0];
+    a[1] = (ts1 - rb1 * meshForce + rb1 * coast + tf1 - damp[1]) / d.inertia[1];
+    a[2] = (rb2 * meshForce - rb2 * coast + tf2 - ts2 - damp[2]) / d.inertia[2];
+    a[3] = (ts2 - loadTorque - damp[3]) / d.inertia[3];
   }
-  a[0] = (d.motorTorque - ts1 - damp[0]) / d.inertia[0];
-  a[1] = (ts1 - rb1 * meshForce + rb1 * coast + tf1 - damp[1]) / d.inertia[1];
-  a[2] = (rb2 * meshForce - rb2 * coast + tf2 - ts2 - damp[2]) / d.inertia[2];
-  a[3] = (ts2 - loadTorque - damp[3]) / d.inertia[3];
   if (sample) {
     sample->approach = X;
     sample->coastLoad = coast;
+    sample->meshForce = meshForce;
     sample->frictionTorquePinion = tf1;
     sample->frictionTorqueGear = tf2;
   }
@@ -374,6 +397,11 @@ TorsionalState staticState(const DriveTrain& d, const DynamicMesh& m) {
   const double ste0 = m.ste.empty() ? 0.0 : m.ste.front();
   y.q[2] = 0.0;
   y.q[1] = ste0 / rb1;
+  if (d.model == DriveModel::GearPair) {
+    y.q[0] = y.q[1];  // no shafts: motor and load coordinates move with the gears
+    y.q[3] = y.q[2];
+    return y;
+  }
   y.q[0] = y.q[1] + d.motorTorque / d.inputShaftStiffness;
   y.q[3] = y.q[2] - d.motorTorque * rb2 / rb1 / d.outputShaftStiffness;
   return y;

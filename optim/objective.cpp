@@ -14,7 +14,7 @@ namespace gearopt::optim {
 
 namespace {
 
-constexpr std::array<std::pair<ObjectiveKind, std::string_view>, 7> kNames = {{
+constexpr std::array<std::pair<ObjectiveKind, std::string_view>, 8> kNames = {{
     {ObjectiveKind::StePtp, "ste-ptp"},
     {ObjectiveKind::SteBand, "ste-band"},
     {ObjectiveKind::DynamicFactor, "dynamic-factor"},
@@ -22,6 +22,7 @@ constexpr std::array<std::pair<ObjectiveKind, std::string_view>, 7> kNames = {{
     {ObjectiveKind::DynamicLoad, "dynamic-load"},
     {ObjectiveKind::DteRms, "dte-rms"},
     {ObjectiveKind::DynamicLoadRms, "dynamic-load-rms"},
+    {ObjectiveKind::DynamicFilletStress, "dynamic-fillet-stress"},
 }};
 
 double checkedPtp(const MeshTables& tables, const Modification& mod, double torque, StaticScratch& scratch) {
@@ -51,6 +52,8 @@ std::string_view objectiveName(ObjectiveKind kind) {
 
 bool isDynamic(ObjectiveKind kind) { return kind != ObjectiveKind::StePtp && kind != ObjectiveKind::SteBand; }
 
+bool isSelfNormalised(ObjectiveKind kind) { return kind == ObjectiveKind::DynamicFactor; }
+
 std::string objectiveNames() {
   std::string list;
   for (const auto& entry : kNames) list += (list.empty() ? "" : ", ") + std::string(entry.second);
@@ -63,11 +66,16 @@ SteBandObjective::SteBandObjective(const MeshTables& tables, std::vector<double>
                                    std::vector<double> weights)
     : tables_(tables), torques_(std::move(torques)), aggregate_(aggregate), weights_(std::move(weights)) {
   if (torques_.empty()) throw std::invalid_argument("SteBandObjective: empty torque band");
-  if (weights_.empty()) weights_.assign(torques_.size(), 1.0);
-  if (weights_.size() != torques_.size()) throw std::invalid_argument("SteBandObjective: one weight per torque");
-  const double total = std::accumulate(weights_.begin(), weights_.end(), 0.0);
-  if (!(total > 0.0)) throw std::invalid_argument("SteBandObjective: weights must sum to a positive number");
-  for (double& w : weights_) w /= total;
+  weights_ = normalisedWeights(std::move(weights_), torques_.size(), "SteBandObjective");
+}
+
+std::vector<double> normalisedWeights(std::vector<double> weights, std::size_t count, const char* who) {
+  if (weights.empty()) weights.assign(count, 1.0);
+  if (weights.size() != count) throw std::invalid_argument(std::string(who) + ": one weight per torque");
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  if (!(total > 0.0)) throw std::invalid_argument(std::string(who) + ": weights must sum to a positive number");
+  for (double& w : weights) w /= total;
+  return weights;
 }
 
 double SteBandObjective::operator()(const Modification& mod) {
@@ -131,6 +139,7 @@ std::unique_ptr<Objective> makeObjective(const ObjectiveSettings& s, const GearS
     case ObjectiveKind::DynamicLoad:
     case ObjectiveKind::DteRms:
     case ObjectiveKind::DynamicLoadRms:
+    case ObjectiveKind::DynamicFilletStress:
       return std::make_unique<DynamicObjective>(s.kind, system, tables, s.torque, s.speeds, runners);
   }
   throw std::invalid_argument("makeObjective: unknown objective");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -102,6 +103,32 @@ Chart normalise(const std::vector<ChartPoint>& points, const ProfileFitOptions& 
   return c;
 }
 
+std::vector<std::size_t> evenlyByIndex(std::size_t n, std::size_t m) {
+  std::vector<std::size_t> at;
+  if (m >= n) {
+    for (std::size_t i = 0; i < n; ++i) at.push_back(i);
+    return at;
+  }
+  for (std::size_t j = 0; j < m; ++j) {
+    at.push_back(static_cast<std::size_t>(
+        std::llround(static_cast<double>(j) * static_cast<double>(n - 1) / static_cast<double>(m - 1))));
+  }
+  return at;
+}
+
+Chart subset(const Chart& c, const std::vector<std::size_t>& at) {
+  Chart s = c;
+  s.u.clear();
+  s.y.clear();
+  s.w.clear();
+  for (const std::size_t i : at) {
+    s.u.push_back(c.u[i]);
+    s.y.push_back(c.y[i]);
+    s.w.push_back(c.w[i]);
+  }
+  return s;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
@@ -188,12 +215,15 @@ ProfileFitResult fitProfile(const std::vector<ChartPoint>& points, const Profile
   if (const auto problem = options.validate()) throw std::invalid_argument(*problem);
   checkPoints(points, options);
   const Chart chart = normalise(points, options);
+  // A chart of more than kMaxFitPoints is fitted on that many of its points, evenly by index; the
+  // residuals are every point's.
+  const Chart fitted = chart.n() > kMaxFitPoints ? subset(chart, evenlyByIndex(chart.n(), kMaxFitPoints)) : chart;
   ProfileFitResult result;
   if (options.shape == FitShape::TipRoot || options.shape == FitShape::Auto) {
-    result.candidates.push_back(fitTipRoot(points, chart, options));
+    result.candidates.push_back(fitTipRoot(points, chart, fitted, options));
   }
   if (options.shape == FitShape::Spline || options.shape == FitShape::Auto) {
-    result.candidates.push_back(fitSpline(points, chart, options));
+    result.candidates.push_back(fitSpline(points, chart, fitted, options));
   }
   // Auto: the lowest BIC among the converged fits.
   std::size_t best = 0;

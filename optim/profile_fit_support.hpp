@@ -17,6 +17,10 @@ namespace gearopt::optim::fitting {
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 inline constexpr double kDownWeighted = 0.5;  // robust weight below which a point counts as down-weighted
 inline constexpr std::size_t kMaxKnots = 40;  // spline knots at most; beyond, at data quantiles
+// The starts of the tip-root fit run on at most this many points of a larger chart (evenly by
+// index): at 2000 points the grid's 37 solves take about a second, and the basin they find is the
+// full chart's (docs/fit-profile.md "Large charts").
+inline constexpr std::size_t kStartPoints = 2000;
 
 // The chart in the fit's own coordinates: u = (ε − ε_first)/span in [0, 1], deviation over its
 // largest magnitude, weights of mean 1. Ceres' tolerances are absolute in places (gradient), so
@@ -29,6 +33,12 @@ struct Chart {
 };
 
 Chart normalise(const std::vector<ChartPoint>& points, const ProfileFitOptions& options);
+
+// `m` of the chart's points evenly by index, the first and the last among them (all if m ≥ n):
+// the points are in increasing roll angle, so these spread over the whole profile.
+std::vector<std::size_t> evenlyByIndex(std::size_t n, std::size_t m);
+// The chart of the points `at` of `c`.
+Chart subset(const Chart& c, const std::vector<std::size_t>& at);
 
 // ρ(s), s = r², and its weight ρ'(s), in Ceres' convention; scale a in normalised units.
 struct Loss {
@@ -71,8 +81,12 @@ double defaultLossScale(RobustLoss kind, const std::vector<double>& weightedResi
 void summarise(const Chart& c, const std::vector<ChartPoint>& points, const Loss& loss,
                const std::vector<double>& fittedNormalised, double k, ProfileFit& fit);
 
-// The two shapes' fits of the normalised chart `c` of `points`.
-ProfileFit fitTipRoot(const std::vector<ChartPoint>& points, const Chart& c, const ProfileFitOptions& options);
-ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, const ProfileFitOptions& options);
+// The two shapes' fits of the normalised chart `c` of `points`: `c` holds every chart point (the
+// residuals and their statistics), `f` the points fitted (all of them, or kMaxFitPoints evenly by
+// index).
+ProfileFit fitTipRoot(const std::vector<ChartPoint>& points, const Chart& c, const Chart& f,
+                      const ProfileFitOptions& options);
+ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, const Chart& f,
+                     const ProfileFitOptions& options);
 
 }  // namespace gearopt::optim::fitting

@@ -72,18 +72,32 @@ struct SplineSolve {
   Eigen::MatrixXd inverse;  // (XᵀWX + λΩ)⁻¹
 };
 
-SplineSolve solveSpline(const SplineBasis& b, const Eigen::VectorXd& y, const Eigen::VectorXd& W, double lambda) {
+// XᵀWX and XᵀWy: what the solves at every λ share (O(n k²) once, not per λ).
+struct SplineNormal {
+  Eigen::MatrixXd XtWX;
+  Eigen::VectorXd XtWy;
+};
+
+SplineNormal splineNormal(const SplineBasis& b, const Eigen::VectorXd& y, const Eigen::VectorXd& W) {
   const Eigen::MatrixXd XtW = b.X.transpose() * W.asDiagonal();
-  const Eigen::MatrixXd XtWX = XtW * b.X;
-  const Eigen::MatrixXd A = XtWX + lambda * b.omega;
+  return {XtW * b.X, XtW * y};
+}
+
+SplineSolve solveSpline(const SplineBasis& b, const SplineNormal& normal, const Eigen::VectorXd& y,
+                        const Eigen::VectorXd& W, double lambda) {
+  const Eigen::MatrixXd A = normal.XtWX + lambda * b.omega;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
   SplineSolve s;
-  s.v = ldlt.solve(XtW * y);
+  s.v = ldlt.solve(normal.XtWy);
   s.inverse = ldlt.solve(Eigen::MatrixXd::Identity(A.rows(), A.cols()));
-  s.traceH = (s.inverse * XtWX).trace();
+  s.traceH = (s.inverse * normal.XtWX).trace();
   const Eigen::VectorXd r = b.X * s.v - y;
   s.rss = (W.array() * r.array().square()).sum();
   return s;
+}
+
+SplineSolve solveSpline(const SplineBasis& b, const Eigen::VectorXd& y, const Eigen::VectorXd& W, double lambda) {
+  return solveSpline(b, splineNormal(b, y, W), y, W, lambda);
 }
 
 // λ minimising GCV(λ) = n·RSS/(n − γ·tr H)² (Craven & Wahba 1979) with γ = 1.4: plain GCV
@@ -94,8 +108,9 @@ SplineSolve solveSpline(const SplineBasis& b, const Eigen::VectorXd& y, const Ei
 double chooseSmoothing(const SplineBasis& b, const Eigen::VectorXd& y, const Eigen::VectorXd& W) {
   constexpr double kGamma = 1.4;
   const double n = static_cast<double>(y.size());
+  const SplineNormal normal = splineNormal(b, y, W);
   const auto gcv = [&](double log10Lambda) {
-    const SplineSolve s = solveSpline(b, y, W, std::pow(10.0, log10Lambda));
+    const SplineSolve s = solveSpline(b, normal, y, W, std::pow(10.0, log10Lambda));
     const double dof = n - kGamma * s.traceH;
     if (!(dof >= 1.0)) return std::numeric_limits<double>::infinity();
     return n * s.rss / (dof * dof);
@@ -135,17 +150,18 @@ double robustCost(const SplineBasis& b, const Chart& c, const Eigen::VectorXd& y
 
 }  // namespace
 
-ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, const ProfileFitOptions& options) {
+ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, const Chart& f,
+                     const ProfileFitOptions& options) {
   ProfileFit fit;
   fit.shape = FitShape::Spline;
   fit.solver.method = "penalised least squares + IRLS";
   const std::vector<double> knotRolls = chooseKnots(options.knots);  // given knots, thinned like the chart's
-  const SplineBasis b = splineBasis(c, knotRolls);
-  const auto n = static_cast<Eigen::Index>(c.n());
+  const SplineBasis b = splineBasis(f, knotRolls);
+  const auto n = static_cast<Eigen::Index>(f.n());
   Eigen::VectorXd y(n), w(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    y(i) = c.y[static_cast<std::size_t>(i)];
-    w(i) = c.w[static_cast<std::size_t>(i)];
+    y(i) = f.y[static_cast<std::size_t>(i)];
+    w(i) = f.w[static_cast<std::size_t>(i)];
   }
   double lambda = chooseSmoothing(b, y, w);
   SplineSolve s = solveSpline(b, y, w, lambda);
@@ -160,7 +176,7 @@ ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, cons
     for (Eigen::Index i = 0; i < n; ++i) r[static_cast<std::size_t>(i)] = std::sqrt(w(i)) * res(i);
     loss.a = options.lossScale ? *options.lossScale / c.yScale : defaultLossScale(options.loss, r);
   }
-  fit.solver.initialCost = robustCost(b, c, y, s.v, loss) * c.yScale * c.yScale;
+  fit.solver.initialCost = robustCost(b, f, y, s.v, loss) * c.yScale * c.yScale;
   Eigen::VectorXd W = w;
   if (options.loss != RobustLoss::None) {
     // Iteratively reweighted least squares at the plain fit's λ, then once more at the λ GCV
@@ -169,15 +185,15 @@ ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, cons
     for (int pass = 0; pass < 2; ++pass) {
       settled = false;
       for (int it = 0; it < options.maxIterations && !settled; ++it) {
-        W = robustWeights(b, c, y, s.v, loss);
+        W = robustWeights(b, f, y, s.v, loss);
         const SplineSolve next = solveSpline(b, y, W, lambda);
         settled = (next.v - s.v).cwiseAbs().maxCoeff() < 1e-10;
         s = next;
         ++fit.solver.iterations;
       }
-      if (pass == 0) lambda = chooseSmoothing(b, y, robustWeights(b, c, y, s.v, loss));
+      if (pass == 0) lambda = chooseSmoothing(b, y, robustWeights(b, f, y, s.v, loss));
     }
-    W = robustWeights(b, c, y, s.v, loss);
+    W = robustWeights(b, f, y, s.v, loss);
     s = solveSpline(b, y, W, lambda);
     if (!settled) {
       fit.converged = false;
@@ -186,7 +202,7 @@ ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, cons
       fit.failure = "the spline's reweighting did not settle in " + std::to_string(options.maxIterations) + " passes";
     }
   }
-  fit.solver.finalCost = robustCost(b, c, y, s.v, loss) * c.yScale * c.yScale;
+  fit.solver.finalCost = robustCost(b, f, y, s.v, loss) * c.yScale * c.yScale;
   fit.smoothing = lambda;
   fit.effectiveParameters = s.traceH;
 
@@ -199,9 +215,17 @@ ProfileFit fitSpline(const std::vector<ChartPoint>& points, const Chart& c, cons
   }
   fit.curve = fittedDeviation(m);
 
-  const Eigen::VectorXd fittedNormalised = b.X * s.v;
-  std::vector<double> fitted(fittedNormalised.data(), fittedNormalised.data() + n);
+  std::vector<double> fitted;
+  if (f.n() == c.n()) {
+    const Eigen::VectorXd fittedNormalised = b.X * s.v;
+    fitted.assign(fittedNormalised.data(), fittedNormalised.data() + n);
+  } else {
+    // The spline through the knot values is linear in them: the basis' sum at every chart point.
+    const CubicSplineProfile curve(b.knots, std::vector<double>(s.v.data(), s.v.data() + s.v.size()));
+    for (const double u : c.u) fitted.push_back(curve.at(u));
+  }
   summarise(c, points, loss, fitted, s.traceH, fit);
+  fit.pointsFitted = f.n();
   // Bayesian posterior of the knot values (Wahba 1983): σ̂²·(XᵀWX + λΩ)⁻¹, in m². Every knot is
   // determined: where no point is, the curvature penalty sets it.
   const std::size_t k = b.knots.size();

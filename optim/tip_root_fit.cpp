@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -261,28 +262,53 @@ Identified identify(const Eigen::Matrix<double, 6, 6>& h, const TipRootParameter
 
 }  // namespace
 
-ProfileFit fitTipRoot(const std::vector<ChartPoint>& points, const Chart& c, const ProfileFitOptions& options) {
+// On more than kStartPoints fitted points the grid of starts runs on kStartPoints of them, evenly by
+// index (it only has to find the basin), and the fits from its best starts on all the fitted points.
+ProfileFit fitTipRoot(const std::vector<ChartPoint>& points, const Chart& c, const Chart& f,
+                      const ProfileFitOptions& options) {
   ProfileFit fit;
   fit.shape = FitShape::TipRoot;
   fit.solver.method = "ceres levenberg-marquardt";
-  TipRootFitter fitter(c, options);
+  TipRootFitter fitter(f, options);
   const std::size_t n = c.n();
+  const bool sampledStarts = f.n() > kStartPoints;
+  const Chart startChart = sampledStarts ? subset(f, evenlyByIndex(f.n(), kStartPoints)) : Chart{};
+  std::optional<TipRootFitter> startFitter;
+  if (sampledStarts) startFitter.emplace(startChart, options);
+  // The best of `starts`: on the fitted points, or found on the sample and polished on them.
+  const auto bestFrom = [&](const std::vector<TipRootParameters>& starts) {
+    if (!sampledStarts) return bestOf(fitter, starts, fit.solver);
+    const Solve sampled = bestOf(*startFitter, starts, fit.solver);
+    return bestOf(fitter, {sampled.p}, fit.solver);
+  };
 
   // Plain least squares from the grid: the basins, and the residuals for the default loss scale.
   fitter.setLoss(Loss{});
-  Solve best = bestOf(fitter, fitter.startGrid(), fit.solver);
+  if (startFitter) startFitter->setLoss(Loss{});
+  Solve best = bestFrom(fitter.startGrid());
   Loss loss;
   loss.kind = options.loss;
   if (options.loss != RobustLoss::None) {
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = std::sqrt(c.w[i]) * (tipRootAt(best.p, c.u[i], c.blend) - c.y[i]);
+    std::vector<double> r(f.n());
+    for (std::size_t i = 0; i < f.n(); ++i) r[i] = std::sqrt(f.w[i]) * (tipRootAt(best.p, f.u[i], f.blend) - f.y[i]);
     loss.a = options.lossScale ? *options.lossScale / c.yScale : defaultLossScale(options.loss, r);
     // The robust fit from the grid again (an outlier may have pulled every plain solution into
     // the wrong basin) and from the best plain solution.
     fitter.setLoss(loss);
+    if (startFitter) startFitter->setLoss(loss);
     std::vector<TipRootParameters> starts = fitter.startGrid();
     starts.push_back(best.p);
-    best = bestOf(fitter, starts, fit.solver);
+    const TipRootParameters plain = best.p;
+    best = bestFrom(starts);
+    // On a sample, the plain solution polished with the loss as well: the sample's robust best
+    // and it compete on all the fitted points.
+    if (sampledStarts) {
+      const Solve fromPlain = bestOf(fitter, {plain}, fit.solver);
+      if ((fromPlain.converged && !best.converged) ||
+          (fromPlain.converged == best.converged && fromPlain.summary.final_cost < best.summary.final_cost)) {
+        best = fromPlain;
+      }
+    }
   }
   fit.converged = best.converged;
   if (!fit.converged) fit.failure = "no start of the tip-root fit converged (" + best.summary.message + ")";
@@ -306,6 +332,7 @@ ProfileFit fitTipRoot(const std::vector<ChartPoint>& points, const Chart& c, con
   std::vector<double> fitted(n);
   for (std::size_t i = 0; i < n; ++i) fitted[i] = tipRootAt(p, c.u[i], c.blend);
   summarise(c, points, loss, fitted, 6.0, fit);
+  fit.pointsFitted = f.n();
 
   // Covariance σ̂²·(JᵀΩJ)⁻¹ over what the chart determines, σ̂ from the robust-weighted
   // residuals (summarise), back in SI through the normalisation's factors.

@@ -63,11 +63,22 @@ run optimise-robust optimise configs/studies/TEST-1-robust.yaml
 run fit-profile fit-profile configs/gears/TEST-3.MOD --write-model configs/gears/TEST-3.IN
 run report report configs/studies/TEST-1-report.yaml
 
-# The files as compared: JSON without "run", the durations of the report pages masked, every other
-# file as it is.
+# The files as compared: JSON without "run", the manifest by its file names, the durations of the
+# report pages masked, every other file as it is.
 normalise() {
   local file=$1
   case "$file" in
+    */run.json)
+      # The manifest (docs/contract.md "Outputs land whole"): the run's id, and the sizes and
+      # digests of files that hold timings, differ from run to run; its command, its flag and its
+      # file names must not.
+      /usr/bin/python3 - "$file" <<'EOF'
+import json, sys
+with open(sys.argv[1]) as f:
+    doc = json.load(f)
+print(doc.get("command"), doc.get("interrupted"), sorted(entry["name"] for entry in doc.get("files", [])))
+EOF
+      ;;
     *.json)
       /usr/bin/python3 - "$file" <<'EOF'
 import json, sys

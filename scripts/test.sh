@@ -36,7 +36,8 @@ step build build
 step explorer bash scripts/build-explorer.sh
 rm -rf build/test-xml  # each test writes its report here (CMakeLists.txt, XML_OUTPUT_DIR)
 step ctest ctest --test-dir build --output-on-failure -j"$(nproc)"
-# Each Python test has a limit of its own (tests/python/pytest.ini); the whole run has one too.
+# Each Python test has a limit of its own (tests/python/pytest.ini: 300 s, the thread method, which
+# ends a test stuck inside C++ too); the whole step has 20 min, so a lost interrupt fails instead of hanging.
 step pytest timeout --kill-after=30 1200 env PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider \
   tests/python --junitxml=build/test-xml/pytest.xml
 step package bash scripts/test-package.sh

@@ -54,6 +54,10 @@ struct Outputs {
   std::string summary;                    // the human summary, in the model's units
   std::string message;                    // for standard error: why nothing was written, or what is partial
   bool interrupted = false;               // stopped before its end: what was completed
+  // For a job whose folder is known only once it ran (explore: a model's or a study's): the
+  // folder, and inputs the job read beside its request's (the summary.json of a study's designs).
+  std::filesystem::path folder;
+  std::vector<std::filesystem::path> inputs;
 };
 
 double secondsSince(Clock::time_point start);

@@ -35,7 +35,7 @@ struct ComparisonResult {
   // The complete comparison; empty when stopped (a comparison of half-searched designs is no report).
   std::optional<report::ComparisonReport> report;
   std::array<std::optional<optim::GearRelief>, 2> staticDesign, dynamicDesign, robustDesign;
-  bool dynamicImproved = false;  // the dynamic search beat the static optimum
+  bool dynamicImproved = false;  // the dynamic search (or its tie-break) beat its start
   unsigned threads = 0;
   // Stopped: the stage the stop came in, and what the searches had completed.
   bool interrupted = false;

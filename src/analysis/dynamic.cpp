@@ -167,6 +167,17 @@ SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, con
     throw NumericalFailure("the dynamic solution failed at " + pointText(failedSpeeds + " rpm", c.torque, system.units) +
                            "; first, " + firstProblem);
   }
+  c.harmonics = significantHarmonics(amplitudeSpectrum(workspace.modified.ste));
+  {
+    std::vector<double> rpm, value;
+    std::vector<bool> loss;
+    for (const DynamicResult& r : c.results) {
+      rpm.push_back(r.rpm);
+      value.push_back(r.dynamicFactor);
+      loss.push_back(r.contactLoss);
+    }
+    c.peaks = attributePeaks(rpm, value, system.pinion.teeth, workspace.drive.modes, c.harmonics, loss);
+  }
   if (request.strict && !unsettled.empty()) {
     throw NumericalFailure("the dynamic solution found no orbit of up to " + std::to_string(kMaxOrbitPeriods) +
                            " mesh periods at " + pointText(unsettled + " rpm", c.torque, system.units) + " (" +
@@ -197,8 +208,8 @@ Outputs sweepOutputs(const io::LoadedModel& model, const fs::path& modelFile, co
     return out;
   }
   const GearSystem& system = model.system;
-  const report::SweepReport report{modelFile.filename().string(), system, run.torque, run.results, run.drive,
-                                   request.factor};
+  const report::SweepReport report{modelFile.filename().string(), system,         run.torque, run.results,
+                                   run.drive,                     request.factor, &run.harmonics, &run.peaks};
   const fs::path folder = modelFolder(modelFile, "sweep", destination);
   out.document = report::sweepJson(report);
   out.document["interrupted"] = run.interrupted;

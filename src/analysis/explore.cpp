@@ -31,7 +31,10 @@ Outputs explore(const ExploreRequest& request, const Destination& destination) {
   if (!page.designs.empty()) {
     out.summary += std::to_string(page.designs.size()) + " designs from " + page.designsFrom + "\n";
   }
+  json["interrupted"] = false;
   out.files.push_back({folder / "explore.html", page.html});
+  out.folder = folder;
+  if (!page.designsFrom.empty()) out.inputs.emplace_back(page.designsFrom);
   return out;
 }
 

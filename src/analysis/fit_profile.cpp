@@ -175,6 +175,12 @@ io::ChartReadOptions readOptions(const FitRequest& options) {
   if (!options.gear.empty()) r.gear = options.gear == "gear" ? 1 : 0;
   if (!options.delimiter.empty()) r.delimiter = io::parseDelimiter(options.delimiter);
   if (!options.sign.empty()) r.sign = io::parseDeviationSign(options.sign);
+  if (!options.columns.empty()) {
+    std::string problem;
+    const auto mapping = io::parseColumnMapping(options.columns, &problem);
+    if (!mapping) throw InputError(problem);
+    r.columns = *mapping;
+  }
   return r;
 }
 
@@ -278,6 +284,15 @@ FitResult fitProfile(const FitRequest& options, const Destination& destination) 
         throw NumericalFailure(*problem);
       }
     }
+    for (std::size_t t = 0; t < fit.traces.size(); ++t) {
+      const std::size_t used = fit.fitOf(t).pointsFitted, all = fit.traces[t].points.size();
+      if (used < all) {
+        warnings.push_back(fit.name + (fit.traces.size() > 1 ? " tooth " + fit.traces[t].label : std::string()) +
+                           ": fitted on " + std::to_string(used) + " of its " + std::to_string(all) +
+                           " points, evenly spaced (at most " + std::to_string(optim::kMaxFitPoints) +
+                           " per trace); the residuals are every point's");
+      }
+    }
     if (const auto flip = signFlipProblem(fit, unit)) {
       if (chart.signSource == "default") {
         signProblems.push_back(*flip);
@@ -356,6 +371,7 @@ Outputs fitOutputs(const FitResult& result, const Destination& destination) {
   if (model) run["model_path"] = absolutePath(options.model.empty() ? options.writeModel : options.model);
   if (check) run["written_model"] = absolutePath(check->written);
   addJsonPath(run, destination);
+  json["interrupted"] = false;
   json["run"] = run;
 
   Outputs out;

@@ -29,6 +29,7 @@ struct FitRequest {
   std::string gear;                 // pinion or gear: a chart without a gear column
   std::string delimiter;            // ",", ";", "tab" (detected without)
   std::string sign;                 // removed-positive or removed-negative
+  std::string columns;              // x=NAME,y=NAME[,gear=,tooth=,weight=]: the file's own column names
   ArgumentNames names;
 };
 

@@ -1,4 +1,7 @@
 #include "src/analysis/optimise.hpp"
+#include "src/analysis/assessment.hpp"
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -76,6 +79,13 @@ OptimiseResult optimise(OptimiseRequest request, const ProgressFn& progress, Sto
   r.interrupted = r.search.status == optim::SearchStatus::Interrupted;
   if (r.interrupted && r.search.runs.empty()) return r;
   const optim::ShapeRun& best = r.search.bestRun();
+  // What the optimum costs, beside the unmodified gears: at the design torque and over the
+  // study's speed band.
+  r.bestCost = evaluateCost(system, r.tables, best.modification, s.objective.torque, s.speeds);
+  r.noneCost = evaluateCost(system, r.tables, Modification{}, s.objective.torque, s.speeds);
+  const double bandLo = s.speeds.empty() ? 0.0 : *std::min_element(s.speeds.begin(), s.speeds.end());
+  const double bandHi = s.speeds.empty() ? 0.0 : *std::max_element(s.speeds.begin(), s.speeds.end());
+  r.costWarnings = costWarnings(r.noneCost, r.bestCost, system.pinion.teeth, bandLo, bandHi);
 
   // A duty cycle or tolerances: the designs compared on the same samples. With tolerances the
   // search above found the robust optimum; the nominal optimum is the same search with the
@@ -131,8 +141,9 @@ Outputs optimiseOutputs(const OptimiseResult& r, const Destination& destination)
   const fs::path folder = studyFolder(s, destination);
   const fs::path historyPath = folder / "history.csv";
   const fs::path modelPath = folder / (s.name + "-best.yaml");
-  const report::OptimiseReport report{s, r.geometry, r.fixed, r.search, r.baseline, r.unmodified, r.designs,
-                                      r.interrupted};
+  const report::OptimiseReport report{s,         r.geometry,    r.fixed,    r.search,         r.baseline,
+                                      r.unmodified, r.designs,    r.interrupted, &r.bestCost, &r.noneCost,
+                                      &r.costWarnings};
   out.document = report::optimiseJson(report);
   Json run = runHead(destination, r.threads);
   run["ranks"] = parallel::ranks().size;  // MPI ranks the evaluation batches went across

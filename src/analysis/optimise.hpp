@@ -3,6 +3,7 @@
 // (src/analysis/pareto.hpp).
 #pragma once
 
+#include "models/design_cost.hpp"
 #include "models/geometry.hpp"
 #include "optim/relief_search.hpp"
 #include "src/analysis/analysis.hpp"
@@ -24,6 +25,10 @@ struct OptimiseResult {
   double baseline = 0.0, unmodified = 0.0;  // the objective of the model's relief and of none
   optim::ReliefStudyResult search;
   report::DesignSet designs;  // with a duty cycle or tolerances
+  // What the optimum costs beside the unmodified gears, at the design torque over the study's
+  // speed band (models/design_cost.hpp), and what the comparison of the two warns of.
+  DesignCost bestCost, noneCost;
+  std::vector<CostWarning> costWarnings;
   bool interrupted = false;   // `stop` came: the best design so far (none if search.runs is empty)
   unsigned threads = 0;
 };

@@ -8,6 +8,7 @@
 #include "models/dynamic_analysis.hpp"
 #include "models/gear_system.hpp"
 #include "models/modification.hpp"
+#include "models/peak_attribution.hpp"
 #include "models/static_analysis.hpp"
 
 namespace gearopt::analysis {
@@ -45,6 +46,10 @@ struct SweepRun {
   std::vector<double> resonanceSpeeds;     // rpm, mesh frequency = each natural frequency
   MeshTables tables;                       // the model's, for the samples of a fitted covariance
   Modification modification;               // the model's relief at the torque
+  // The mesh harmonics the model's STE carries and the survey's peaks of the dynamic factor named
+  // by mode and harmonic (models/peak_attribution.hpp).
+  std::vector<MeshHarmonic> harmonics;
+  std::vector<PeakAttribution> peaks;
 };
 
 }  // namespace gearopt::analysis

@@ -220,7 +220,8 @@ Document sweepSamples(const Model& model, const SweepRun& run, int samples, unsi
 
 Document sweepDocument(const Model& model, const SweepRun& run) {
   if (run.results.empty()) return Document();
-  Document json = report::sweepJson({fileNameOf(model), model.system(), run.torque, run.results, run.drive});
+  Document json = report::sweepJson(report::SweepReport{fileNameOf(model), model.system(), run.torque, run.results, run.drive,
+                                                             report::SurveyFactor::Manual, &run.harmonics, &run.peaks});
   json["interrupted"] = run.interrupted;
   return json;
 }
@@ -262,7 +263,9 @@ StudyOutputs fitProfile(const fs::path& chart, const FitOptions& options, const 
 void writeOutputs(const StudyOutputs& outputs) {
   std::vector<report::OutputFile> files;
   for (const auto& [path, content] : outputs.files) files.push_back({path, content});
-  report::writeFiles(files);
+  // One output transaction (docs/contract.md "Outputs land whole"): the files' folder locked,
+  // staged, published with its manifest.
+  report::writeFiles(files, "api", {}, outputs.interrupted);
 }
 
 }  // namespace gearopt::api

@@ -105,7 +105,8 @@ using Progress = std::function<void(const std::string& stage, int done, int tota
 // The results of the analyses of one model are the computation layer's (src/analysis/results.hpp):
 // StaticRun {torque, tables, modification, result, naturalFrequencies}, HarrisRun {torques,
 // results, interrupted}, DynamicRun {torque, result, drive, tables}, SweepRun {torque, rpms,
-// results, interrupted, drive, naturalFrequencies, resonanceSpeeds, tables, modification}.
+// results, interrupted, drive, naturalFrequencies, resonanceSpeeds, tables, modification, harmonics,
+// peaks}.
 using StaticRun = analysis::StaticRun;
 using HarrisRun = analysis::HarrisRun;
 using DynamicRun = analysis::DynamicRun;

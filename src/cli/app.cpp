@@ -5,7 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "models/errors.hpp"
 #include "src/cli/commands.hpp"
+#include "src/io/input_files.hpp"
+#include "src/io/numbers.hpp"
 #include "src/parallel/batch.hpp"
 #include "src/report/build_info.hpp"
 
@@ -24,6 +27,20 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
                                          sweepCommand(app),    convertCommand(app),    optimiseCommand(app),
                                          fitProfileCommand(app), reportCommand(app),   mapCommand(app),
                                          exploreCommand(app)};
+  // Paths and values reach the JSON: an argument that is not UTF-8 is refused before anything runs.
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg(argv[i]);
+    if (!io::invalidUtf8(arg)) continue;
+    const std::string_view before = i > 1 ? std::string_view(argv[i - 1]) : std::string_view();
+    const std::string named = before.rfind("--", 0) == 0 ? std::string(before) + " " + io::excerpt(arg)
+                                                          : "argument " + std::to_string(i) + " (" + io::excerpt(arg) + ")";
+    try {
+      io::requireUtf8(arg, named);
+    } catch (const InputError& error) {
+      err << error.what() << "\n";
+      return kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

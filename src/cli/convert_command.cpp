@@ -1,4 +1,5 @@
 // `gearopt convert MODEL`: the YAML equivalent of a model (src/analysis/convert.hpp).
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -27,8 +28,23 @@ Command convertCommand(CLI::App& app) {
       ->type_name("english|si|metric");
   return {command, [o](Face& face) {
             const analysis::ConvertRequest request{o->model.model, o->model.sets, o->model.mod, o->units};
-            return deliver(face, o->model.delivery,
-                           analysis::convertModel(o->model.load(), request, o->model.delivery.destination()));
+            const Delivery& delivery = o->model.delivery;
+            io::LoadedModel model = o->model.load();
+            // convert --out DIR writes one model file, atomically beside itself, with no manifest:
+            // DIR may be a folder of models.
+            std::vector<report::PlannedFile> planned;
+            if (!delivery.out.empty()) {
+              planned.push_back({std::filesystem::path(delivery.out) /
+                                     (std::filesystem::path(o->model.model).stem().string() + ".yaml"),
+                                 "--out " + delivery.out + ":"});
+            }
+            int failed = 0;
+            const auto transaction = beginOutputs(
+                face, delivery, {"convert", {}, planned, modelInputs(o->model.model, o->model.mod), "", false}, failed);
+            if (failed != 0) return failed;
+            analysis::Outputs outputs = analysis::convertModel(std::move(model), request, delivery.destination());
+            signals::throwIfReceived("before the model was written");
+            return deliver(face, delivery, transaction.get(), std::move(outputs));
           }};
 }
 

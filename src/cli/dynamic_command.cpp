@@ -34,14 +34,16 @@ Command dynamicCommand(CLI::App& app) {
       "dynamic", "Steady-state dynamic response at one speed (4-DOF torsional model): dynamic tooth loads and factor, "
                  "dynamic transmission error, contact loss, dynamic fillet stress, friction, spectra");
   addModelOptions(command, o->model, true);
-  command->add_option("--rpm", o->request.rpm, "Pinion speed (rpm); default operating.rpm_start")->type_name("R");
-  command->add_option("--torque", o->request.torque, kTorqueHelp);
+  command->add_option("--rpm", o->request.rpm, "Pinion speed (rpm); default operating.rpm_start")
+      ->type_name("R")
+      ->check(strictNumber());
+  command->add_option("--torque", o->request.torque, kTorqueHelp)->check(strictNumber());
   command->add_flag("--strict", o->request.strict,
                     "Exit with 3 (writing nothing) when the motion reaches no orbit of up to 8 mesh periods; without it "
                     "such a speed is reported with its window statistics, flagged");
   return {command, [o](Face& face) {
             o->request.threads = face.threads;
-            return runModelCommand(face, o->model, false, [&](const ModelJob& job) {
+            return runModelCommand(face, "dynamic", o->model, false, [&](const ModelJob& job) {
               return analysis::dynamicOutputs(job.model, o->model.model, analysis::runDynamic(job.model, o->request),
                                               o->request, job.plots, job.destination);
             });
@@ -55,14 +57,15 @@ Command sweepCommand(CLI::App& app) {
                "(speeds computed in parallel on all cores)");
   addModelOptions(command, o->model, true);
   analysis::SweepRequest& r = o->request;
-  command->add_option("--from", r.from, "First pinion speed (rpm); default operating.rpm_start")->type_name("R1");
-  command->add_option("--to", r.to, "Last pinion speed (rpm); default operating.rpm_end")->type_name("R2");
-  command->add_option("--step", r.step, "Speed increment (rpm); default operating.rpm_step")->type_name("S");
-  command->add_option("--torque", r.torque, kTorqueHelp);
+  command->add_option("--from", r.from, "First pinion speed (rpm); default operating.rpm_start")->type_name("R1")->check(strictNumber());
+  command->add_option("--to", r.to, "Last pinion speed (rpm); default operating.rpm_end")->type_name("R2")->check(strictNumber());
+  command->add_option("--step", r.step, "Speed increment (rpm); default operating.rpm_step")->type_name("S")->check(strictNumber());
+  command->add_option("--torque", r.torque, kTorqueHelp)->check(strictNumber());
   command->add_option("--samples", r.samples,
                       "For a model with a fitted covariance (fit-profile --write-model): the dynamic factor's spread "
                       "over N samples of it at each speed")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(strictNumber());
   command->add_flag("--strict", r.strict,
                     "Exit with 3 (writing nothing) when any speed reaches no orbit of up to 8 mesh periods; without it "
                     "those speeds are reported with their window statistics, flagged");
@@ -76,7 +79,7 @@ Command sweepCommand(CLI::App& app) {
   return {command, [o](Face& face) {
             o->request.threads = o->threads.value_or(face.threads);
             o->request.factor = report::parseSurveyFactor(o->factor, "--factor");
-            return runModelCommand(face, o->model, true, [&](const ModelJob& job) {
+            return runModelCommand(face, "sweep", o->model, true, [&](const ModelJob& job) {
               const analysis::SweepRun run = analysis::runSweep(job.model, o->request, job.progress, job.stop);
               return analysis::sweepOutputs(job.model, o->model.model, run, o->request, job.plots, job.destination);
             });

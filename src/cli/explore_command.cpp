@@ -1,5 +1,6 @@
 // `gearopt explore MODEL|STUDY`: the relief explorer page, explore.html (src/analysis/explore.hpp,
 // docs/explore.md); exit 4 when this build has no explorer.
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -32,7 +33,16 @@ Command exploreCommand(CLI::App& app) {
             request.input = o->model;
             request.load = o->loadOptions();
             request.threads = face.threads;
-            return deliver(face, o->delivery, analysis::explore(request, o->delivery.destination()));
+            analysis::Outputs outputs = analysis::explore(request, o->delivery.destination());
+            // explore.html joins the folder's set (a study's report stays whole beside it); its
+            // inputs are the model or the study and the summary.json the designs came from.
+            std::vector<std::filesystem::path> inputs = modelInputs(o->model, o->mod);
+            inputs.insert(inputs.end(), outputs.inputs.begin(), outputs.inputs.end());
+            int failed = 0;
+            const auto transaction =
+                beginOutputs(face, o->delivery, {"explore", outputs.folder, {}, inputs, "", true}, failed);
+            if (failed != 0) return failed;
+            return deliver(face, o->delivery, transaction.get(), std::move(outputs));
           }};
 }
 

@@ -12,9 +12,14 @@
 #include "models/errors.hpp"
 #include "src/cli/progress.hpp"
 #include "src/explorer/page.hpp"
+#include "src/io/digitised_profile.hpp"
+#include "src/io/numbers.hpp"
+#include "src/io/signals.hpp"
 #include "src/report/plots.hpp"
 
 namespace gearopt::cli {
+
+namespace fs = std::filesystem;
 
 analysis::Destination Delivery::destination() const {
   analysis::Destination d;
@@ -49,6 +54,7 @@ void addModelOptions(CLI::App* command, ModelOptions& options, bool analysis) {
                                : "Also write <model-stem>.yaml into this folder")
       ->type_name("DIR");
   command->add_flag("--quiet", options.delivery.quiet, analysis ? "Do not print the summary" : "Do not print the YAML");
+  addWaitLockOption(command, options.delivery.waitLock);
   command->add_option("--set", options.sets,
                       "Override a model value, in the model's units, e.g. --set pinion.teeth=30 or "
                       "--set modification.pinion.start_roll_deg=25 (repeatable)")
@@ -71,12 +77,78 @@ void addDelivery(CLI::App* command, Delivery& delivery, const DeliveryHelp& help
   command->add_option("--json", delivery.json, help.json)->type_name("PATH");
   command->add_option("--out", delivery.out, help.out)->type_name("DIR");
   command->add_flag("--quiet", delivery.quiet, help.quiet);
+  addWaitLockOption(command, delivery.waitLock);
+}
+
+void addWaitLockOption(CLI::App* command, double& seconds) {
+  command->add_option("--wait-lock", seconds,
+                      "Seconds to wait while another gearopt run writes into the same folder (default 0: fail at once, "
+                      "exit 2)")
+      ->check(strictNumber())
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("SECONDS");
+}
+
+const CLI::Validator& strictNumber() {
+  static const CLI::Validator check(
+      [](std::string& text) -> std::string {
+        if (io::parseReal(text)) return {};
+        return "'" + io::excerpt(text) + "' is not a number (expected a decimal number such as 700 or 1.5e3)";
+      },
+      "", "NUMBER");
+  return check;
+}
+
+std::vector<fs::path> modelInputs(const std::string& model, const std::string& mod) {
+  std::vector<fs::path> inputs{model};
+  if (!mod.empty()) inputs.emplace_back(mod);
+  if (const auto beside = io::findDigitisedProfile(model)) inputs.push_back(*beside);
+  return inputs;
+}
+
+std::vector<fs::path> studyInputs(const study::Study& study) {
+  std::vector<fs::path> inputs = modelInputs(study.modelPath.string(), "");
+  inputs.insert(inputs.begin(), study.file);
+  return inputs;
+}
+
+std::unique_ptr<report::OutputTransaction> beginOutputs(Face& face, const Delivery& delivery,
+                                                        const OutputRequest& request, int& failed) {
+  std::unique_ptr<report::OutputTransaction> transaction;
+  failed = kOk;
+  if (face.ranks.root()) {
+    failed = guarded(face.err, request.command, [&] {
+      report::OutputPlan plan;
+      plan.command = request.command;
+      plan.folder = request.folder;
+      plan.files = request.files;
+      if (!delivery.json.empty() && delivery.json != "-") {
+        const fs::path json(delivery.json);
+        const std::string name = report::nameInFolder(json, request.folder);
+        if (!name.empty() && name != request.ownDocument && json.extension() != ".json") {
+          throw OutputError("--json " + delivery.json +
+                            ": inside the run's folder, where the command writes its own files (expected a name "
+                            "ending in .json there, or a path outside the folder)");
+        }
+        plan.files.push_back({json, "--json"});
+      }
+      plan.inputs = request.inputs;
+      plan.addToSet = request.addToSet;
+      plan.waitLockSeconds = delivery.waitLock;
+      plan.notices = &face.err;
+      transaction = std::make_unique<report::OutputTransaction>(std::move(plan));
+      return static_cast<int>(kOk);
+    });
+  }
+  if (face.ranks.size > 1) failed = parallel::shareExitCode(failed);
+  return transaction;
 }
 
 void addThreadsOption(CLI::App* command, std::optional<unsigned>& threads) {
   command->add_option("--threads", threads,
                       "Threads for the speeds (default: the CPUs this process may run on, or GEAROPT_THREADS); "
                       "results do not depend on it")
+      ->check(strictNumber())
       ->check(CLI::Range(1u, 1024u))
       ->type_name("N");
 }
@@ -99,7 +171,8 @@ analysis::ProgressFn progressOf(ProgressLine& line, const Face& face) {
   };
 }
 
-int deliver(Face& face, const Delivery& delivery, analysis::Outputs outputs, const InterruptScope* interrupt) {
+int deliver(Face& face, const Delivery& delivery, report::OutputTransaction* transaction, analysis::Outputs outputs,
+            const InterruptScope* interrupt) {
   int code = kOk;
   if (outputs.interrupted) {
     // No signal here: another MPI rank was signalled (a scheduler's SIGTERM).
@@ -114,12 +187,40 @@ int deliver(Face& face, const Delivery& delivery, analysis::Outputs outputs, con
     face.err << outputs.message;
     return code;
   }
+  // A signal after the computation had completed (while the charts were drawn): interrupted, the
+  // files holding its results and the charts drawn before it.
+  if (code == kOk && signals::received()) {
+    code = signals::exitCode();
+    const std::string before = outputs.document.dump(2) + "\n";
+    outputs.document["interrupted"] = true;
+    const std::string after = outputs.document.dump(2) + "\n";
+    for (auto& file : outputs.files) {
+      if (file.content == before) file.content = after;  // the folder's copy (summary.json)
+    }
+    outputs.message += std::string(signals::what()) +
+                       " after the computation had completed; the files hold its results and the charts drawn "
+                       "before it\n";
+  }
   const std::string jsonText = outputs.document.dump(2) + "\n";
   const bool jsonToStdout = delivery.json == "-";
-  if (!delivery.json.empty() && !jsonToStdout) outputs.files.push_back({delivery.json, jsonText});
-  report::writeFiles(outputs.files);
-  if (!delivery.quiet) (jsonToStdout ? face.err : face.out) << outputs.summary;
-  if (jsonToStdout) face.out << jsonText;
+  if (transaction == nullptr) throw std::logic_error("deliver: no output transaction on rank 0");
+  bool jsonWritten = false;
+  for (const auto& file : outputs.files) {
+    transaction->write(file);
+    // --json may name the folder's own copy of the document (map.json): written once.
+    jsonWritten = jsonWritten || (!delivery.json.empty() && !jsonToStdout && file.content == jsonText &&
+                                  report::normalPath(file.path) == report::normalPath(delivery.json));
+  }
+  if (!delivery.json.empty() && !jsonToStdout && !jsonWritten) transaction->write(delivery.json, jsonText);
+  transaction->commit(code != kOk);
+  if (!delivery.quiet) {
+    if (jsonToStdout) {
+      face.err << outputs.summary;
+    } else {
+      report::writeChecked(face.out, outputs.summary);
+    }
+  }
+  if (jsonToStdout) report::writeChecked(face.out, jsonText);
   // A document with a message: what was written and why it is partial (an interrupted report).
   face.err << outputs.message;
   return code;
@@ -134,6 +235,12 @@ int guarded(std::ostream& err, const std::string& command, const std::function<i
   } catch (const OutputError& error) {
     err << error.what() << '\n';
     return kBadInput;
+  } catch (const report::WriteError& error) {
+    err << "gearopt: " << error.what() << '\n';
+    return kInternalError;
+  } catch (const signals::Stopped& error) {
+    err << error.what() << '\n';
+    return signals::exitCode();
   } catch (const NumericalFailure& error) {
     err << "numerical failure: " << error.what() << '\n';
     return kNumericalFailure;

@@ -1,5 +1,6 @@
 // `gearopt fit-profile CHART`: digitised profile charts (.MOD or CSV) fitted into smooth
 // modifications per gear (src/analysis/fit_profile.hpp); with --write-model, a model that uses them.
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -66,7 +67,13 @@ Command fitProfileCommand(CLI::App& app) {
   command->add_option("--loss-scale", r.lossScale,
                       "Residual scale of the robust loss, in the chart's deviation unit; default 2.385 (cauchy) or "
                       "1.345 (huber) × a robust noise σ of a plain fit")
-      ->type_name("X");
+      ->type_name("X")
+      ->check(strictNumber());
+  command->add_option("--columns", r.columns,
+                      "The file's own column names: x=NAME,y=NAME (abscissa and deviation) and optionally gear=, "
+                      "tooth=, weight=; other columns are ignored. --x and --y give the named columns' axis and unit "
+                      "unless their names say it (roll_angle_deg, Diameter [mm], Deviation [um])")
+      ->type_name("MAP");
   command->add_option("--model", r.model,
                       "The gear system the chart belongs to: its base radii turn roll lengths and diameters into roll "
                       "angles (--write-model serves too)")
@@ -81,8 +88,22 @@ Command fitProfileCommand(CLI::App& app) {
                "error",
                "Folder for the CSV files (default results/<chart-stem>/fit-profile/)", "Do not print the summary"});
   return {command, [o](Face& face) {
-            const analysis::Destination destination = o->delivery.destination();
-            return deliver(face, o->delivery,
+            analysis::Destination destination = o->delivery.destination();
+            const analysis::FitRequest& request = o->request;
+            if (destination.folder.empty()) {
+              destination.folder =
+                  std::filesystem::path("results") / std::filesystem::path(request.chart).stem() / "fit-profile";
+            }
+            std::vector<std::filesystem::path> inputs{request.chart};
+            for (const std::string& m : {request.model, request.writeModel}) {
+              if (m.empty()) continue;
+              for (auto& p : modelInputs(m, "")) inputs.push_back(std::move(p));
+            }
+            int failed = 0;
+            const auto transaction =
+                beginOutputs(face, o->delivery, {"fit-profile", destination.folder, {}, inputs, "", false}, failed);
+            if (failed != 0) return failed;
+            return deliver(face, o->delivery, transaction.get(),
                            analysis::fitOutputs(analysis::fitProfile(o->request, destination), destination));
           }};
 }

@@ -1,5 +1,6 @@
 // `gearopt map STUDY`: a design-space map (the study's `map:` section, src/analysis/map.hpp) on
 // every core, and across MPI ranks in an MPI build.
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -40,17 +41,24 @@ Command mapCommand(CLI::App& app) {
   command->add_option("--threads", o->threads,
                       "Threads per process (default: the CPUs this process may run on, or GEAROPT_THREADS); results do "
                       "not depend on it")
+      ->check(strictNumber())
       ->check(CLI::Range(1u, 1024u))
       ->type_name("N");
   return {command, [o](Face& face) {
-            const analysis::Destination destination = o->delivery.destination();
+            analysis::Destination destination = o->delivery.destination();
             const study::Study s = study::loadStudy(o->study);
             const analysis::MapRequest request{s, o->threads.value_or(face.threads), report::mapChartSelection(o->plots)};
+            if (destination.folder.empty()) destination.folder = std::filesystem::path("results") / s.name / "map";
+            int failed = 0;
+            const auto transaction =
+                beginOutputs(face, o->delivery, {"map", destination.folder, {}, studyInputs(s), "map.json", false}, failed);
+            if (failed != 0) return failed;
             const InterruptScope interrupt;
             ProgressLine line(face.err, face.ranks.root() && progressWanted(o->delivery.quiet));
             const study::MapResult result = analysis::runMap(request, progressOf(line, face), interrupt.flag());
             line.clear();
-            return deliver(face, o->delivery, analysis::mapOutputs(request, result, destination), &interrupt);
+            return deliver(face, o->delivery, transaction.get(), analysis::mapOutputs(request, result, destination),
+                           &interrupt);
           },
           true};
 }

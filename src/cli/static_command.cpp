@@ -30,14 +30,16 @@ Command staticCommand(CLI::App& app) {
                 "cycle, fillet stress and natural frequencies");
   addModelOptions(command, o->model, true);
   command->add_option("--torque", o->request.torque,
-                      "Pinion torque (lb·in for english models, N·m for si and metric ones); default operating.torque");
+                      "Pinion torque (lb·in for english models, N·m for si and metric ones); default operating.torque")
+      ->check(strictNumber());
   command->add_option("--samples", o->request.samples,
                       "For a model with a fitted covariance (fit-profile --write-model): the PTP STE's spread over N "
                       "samples of it")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(strictNumber());
   return {command, [o](Face& face) {
             o->request.threads = face.threads;
-            return runModelCommand(face, o->model, false, [&](const ModelJob& job) {
+            return runModelCommand(face, "static", o->model, false, [&](const ModelJob& job) {
               return analysis::staticOutputs(job.model, o->model.model, analysis::runStatic(job.model, o->request),
                                              o->request, job.plots, job.destination);
             });
@@ -53,12 +55,13 @@ Command harrisCommand(CLI::App& app) {
                       "Pinion torques, comma-separated (lb·in for english models, N·m for si and metric ones)")
       ->delimiter(',')
       ->required()
-      ->type_name("T1,T2,...");
+      ->type_name("T1,T2,...")
+      ->check(strictNumber());
   return {command, [o](Face& face) {
             o->request.threads = face.threads;
             // Interruptible between torques (SIGINT 130, SIGTERM 143): the torques completed are
             // written, marked interrupted.
-            return runModelCommand(face, o->model, true, [&](const ModelJob& job) {
+            return runModelCommand(face, "harris", o->model, true, [&](const ModelJob& job) {
               const analysis::HarrisRun run = analysis::runHarris(job.model, o->request, job.progress, job.stop);
               return analysis::harrisOutputs(job.model, o->model.model, run, o->request, job.plots, job.destination);
             });

@@ -36,7 +36,7 @@ class CsvChartReader {
   }
 
   ProfileChart read() {
-    const std::string text = readTextFile(chart_.file);
+    const std::string text = readTextFile(chart_.file, InputKind::Chart);
     const CsvText csv = readCsvRecords(text, options_.delimiter);
     for (const auto& p : csv.problems) problems_.add(p.line, p.text);
     ChartDialect& d = chart_.dialect;
@@ -195,8 +195,9 @@ class CsvChartReader {
     for (const auto& cell : r.cells) allNumbers = allNumbers && number(cell).has_value();
     if (allNumbers) return noHeader(r);
     columns_ = r.cells.size();
+    if (!options_.columns.empty()) return mappedHeader(r);
     for (std::size_t c = 0; c < r.cells.size(); ++c) {
-      const std::string name = lower(r.cells[c]);
+      const std::string name = canonicalColumn(r.cells[c]);
       const int at = static_cast<int>(c);
       const auto twice = [&](int& column) {
         if (column >= 0) {
@@ -234,7 +235,9 @@ class CsvChartReader {
       } else {
         problems_.add(r.line, problemText("header", r.cells[c], "unknown column",
                                           "an abscissa (" + std::string(kAxisList) +
-                                              "), deviation_<in|mm|um|m>, and optionally gear, tooth, weight"));
+                                              "), deviation_<in|mm|um|m>, and optionally gear, tooth, weight; units "
+                                              "in brackets read too (Diameter [mm]); or --columns x=NAME,y=NAME "
+                                              "naming the file's own columns"));
       }
     }
     if (xColumn_ < 0 || yColumn_ < 0) {
@@ -260,6 +263,79 @@ class CsvChartReader {
     }
     chart_.toothColumn = toothColumn_ >= 0;
     return true;
+  }
+
+  // --columns ROLE=NAME,...: the file's own column names for the abscissa (x), the deviation (y)
+  // and optionally gear, tooth and weight; other columns are ignored. The abscissa's axis comes
+  // from --x, else from the named column read as GearOpt's (roll_angle_deg, Diameter [mm], ...);
+  // the deviation's unit from --y, else from the column's name or its unit in brackets.
+  bool mappedHeader(const CsvRecord& r) {
+    bool ok = true;
+    for (const auto& [role, wanted] : options_.columns) {
+      int found = -1;
+      for (std::size_t c = 0; c < r.cells.size(); ++c) {
+        if (lower(trimmed(r.cells[c])) == lower(trimmed(wanted))) found = static_cast<int>(c);
+      }
+      if (found < 0) {
+        std::string names;
+        for (const auto& cell : r.cells) names += (names.empty() ? "" : ", ") + trimmed(cell);
+        problems_.add(r.line, problemText("--columns", role + "=" + wanted, "no such column in the header",
+                                          "one of the header's columns: " + names));
+        ok = false;
+        continue;
+      }
+      const std::string& cell = r.cells[static_cast<std::size_t>(found)];
+      const std::string name = canonicalColumn(cell);
+      if (role == "x") {
+        xColumn_ = found;
+        if (options_.x) {
+          chart_.axis = *options_.x;
+        } else if (const auto axis = parseChartAxis(name)) {
+          chart_.axis = *axis;
+        } else {
+          problems_.add(r.line, problemText("--columns", role + "=" + wanted, "the column's abscissa is not known",
+                                            "--x AXIS with it (" + std::string(kAxisList) +
+                                                "), or a column named so or with its unit in brackets"));
+          ok = false;
+        }
+      } else if (role == "y") {
+        yColumn_ = found;
+        const DeviationUnit* unit = nullptr;
+        if (options_.y) {
+          unit = deviationUnit(lower(*options_.y));
+        } else if (!(unit = deviationUnit(name))) {
+          if (const auto u = bracketUnit(cell)) unit = deviationUnit("deviation_" + *u);
+        }
+        if (unit) {
+          setUnit(*unit);
+        } else {
+          problems_.add(r.line, problemText("--columns", role + "=" + wanted, "the column's deviation unit is not known",
+                                            "--y deviation_<in|mm|um|m> with it, or the unit in brackets "
+                                            "(Deviation [um])"));
+          ok = false;
+        }
+      } else if (role == "gear") {
+        gearColumn_ = found;
+      } else if (role == "tooth") {
+        toothColumn_ = found;
+      } else if (role == "weight") {
+        weightColumn_ = found;
+      }
+    }
+    if (ok && (xColumn_ < 0 || yColumn_ < 0)) {
+      problems_.add(r.line, problemText("--columns", xColumn_ < 0 ? "(no x)" : "(no y)",
+                                        "the abscissa and the deviation column must both be named",
+                                        "--columns x=NAME,y=NAME[,gear=NAME,tooth=NAME,weight=NAME]"));
+      ok = false;
+    }
+    if (options_.gear && gearColumn_ >= 0) {
+      problems_.add(r.line, problemText("header", r.cells[static_cast<std::size_t>(gearColumn_)],
+                                        "a gear column and --gear " + std::string(kGearNames[*options_.gear]),
+                                        "--gear only for a chart without a gear column"));
+      ok = false;
+    }
+    chart_.toothColumn = toothColumn_ >= 0;
+    return ok;
   }
 
   bool noHeader(const CsvRecord& r) {

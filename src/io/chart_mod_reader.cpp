@@ -40,7 +40,7 @@ ProfileChart readMod(const std::filesystem::path& file, const ChartReadOptions& 
   chart.unitLabel = "in";  // the manual: "use 1.0 if data is in inches"
   chart.unitSuffix = "in";
   chart.metresPerUnit = kMetresPerInch;
-  const std::string text = readTextFile(file);
+  const std::string text = readTextFile(file, InputKind::Chart);
   ModelTree tree;
   tree.source = chart.file;
   const DigitisedProfileHeader header = readDigitisedProfile(text, chart.file, {true, true}, tree);

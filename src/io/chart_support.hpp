@@ -15,6 +15,14 @@
 namespace gearopt::io::chart {
 
 std::string lower(std::string text);
+// `text` without its leading and trailing blanks and tabs.
+std::string trimmed(std::string_view text);
+// The unit in a header cell's brackets or parentheses ("Diameter [mm]" → mm, "µm" → um), if any.
+std::optional<std::string> bracketUnit(const std::string& cell);
+// A header cell as GearOpt's column name: lower case, words joined by underscores and a unit in
+// brackets or parentheses appended: "Diameter [mm]" → diameter_mm, "Roll angle (°)" →
+// roll_angle_deg, "Deviation [µm]" → deviation_um.
+std::string canonicalColumn(const std::string& cell);
 // "(3 points)".
 std::string pointsText(std::size_t n);
 

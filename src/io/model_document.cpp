@@ -45,6 +45,8 @@ constexpr std::pair<Foundation, const char*> kFoundations[] = {{Foundation::Corn
                                                                {Foundation::Sainsot, "sainsot"}};
 constexpr std::pair<FittedShape, const char*> kFittedShapes[] = {{FittedShape::TipRoot, "tip-root"},
                                                                  {FittedShape::Spline, "spline"}};
+constexpr std::pair<DriveModel, const char*> kDriveModels[] = {{DriveModel::FourDof, "4-dof"},
+                                                               {DriveModel::GearPair, "gear-pair"}};
 
 template <typename E, std::size_t N>
 const char* nameOf(const std::pair<E, const char*> (&names)[N], E value) {
@@ -75,6 +77,10 @@ nlohmann::ordered_json modificationJson(const ModificationSpec& m) {
         case ReliefStart::Kind::Length: j["start_length_m"] = m.start.value; break;
       }
       j["amount_m"] = m.amount;
+      if (m.rootAmount > 0.0 || m.rootStartRoll != 0.0) {
+        j["root_start_roll_deg"] = m.rootStartRoll * kDegPerRad;
+        j["root_amount_m"] = m.rootAmount;
+      }
       break;
     case ModificationType::Digitised: {
       auto points = nlohmann::ordered_json::array();
@@ -116,6 +122,7 @@ nlohmann::ordered_json faceJson(const FaceSpec& f) {
   j["helix_angle_deg"] = f.helix.angle * kDegPerRad;
   j["hand"] = f.helix.hand == HelixHand::Left ? "left" : "right";
   j["misalignment_m"] = f.misalignment;
+  j["slices"] = f.slices;
   for (std::size_t g = 0; g < 2; ++g) {
     const LeadModificationSpec& lead = f.lead[g];
     const char* gear = g == 0 ? "pinion" : "gear";
@@ -137,6 +144,44 @@ nlohmann::ordered_json faceJson(const FaceSpec& f) {
     j["topography"][g == 0 ? "pinion" : "gear"] = {
         {"roll_deg", rolls}, {"face_position_m", t.facePosition}, {"deviation_m", rows}};
   }
+  return j;
+}
+
+// A bevel pair's inputs and, for the reader of the document, the Tredgold slices they give
+// (written only; the reader rebuilds them from the inputs).
+nlohmann::ordered_json bevelJson(const BevelPair& b) {
+  nlohmann::ordered_json j = {{"pinion_teeth", b.pinionTeeth},
+                              {"gear_teeth", b.gearTeeth},
+                              {"shaft_angle_deg", b.shaftAngle * kDegPerRad},
+                              {"outer_module_m", b.outerModule},
+                              {"face_width_m", b.faceWidth},
+                              {"pressure_angle_deg", b.pressureAngle * kDegPerRad},
+                              {"slices", b.slices},
+                              {"outer_normal_backlash_m", b.outerNormalBacklash},
+                              {"addendum", b.addendum},
+                              {"clearance", b.clearance},
+                              {"edge_radius", b.edgeRadius},
+                              {"profile_shift", b.pinionProfileShift}};
+  auto given = nlohmann::ordered_json::array();
+  for (const BevelSliceSpec& x : b.explicitSlices) given.push_back({{"module_m", x.module}, {"face_width_m", x.faceWidth}});
+  j["explicit_slices"] = given;
+  const BevelGeometry g = tredgoldSlices(b);
+  j["pinion_pitch_angle_deg"] = g.pinionPitchAngle * kDegPerRad;
+  j["outer_cone_distance_m"] = g.outerConeDistance;
+  auto slices = nlohmann::ordered_json::array();
+  for (const TredgoldSlice& x : g.slices) {
+    slices.push_back({{"cone_distance_m", x.coneDistance},
+                      {"module_m", x.module},
+                      {"face_width_m", x.faceWidth},
+                      {"pinion_virtual_teeth", x.pinionVirtualTeeth},
+                      {"gear_virtual_teeth", x.gearVirtualTeeth},
+                      {"pinion_tip_diameter_m", x.pinionTipDiameter},
+                      {"gear_tip_diameter_m", x.gearTipDiameter},
+                      {"pinion_root_diameter_m", x.pinionRootDiameter},
+                      {"gear_root_diameter_m", x.gearRootDiameter},
+                      {"backlash_m", x.backlash}});
+  }
+  j["tredgold_slices"] = slices;
   return j;
 }
 
@@ -168,7 +213,8 @@ nlohmann::ordered_json modelDocument(const GearSystem& s) {
                     {"mesh_damping_ratio", s.meshDampingRatio},
                     {"shaft_damping_ratio", s.shaftDampingRatio},
                     {"lubricant_viscosity_Pa_s", s.lubricantViscosity}};
-  j["drive"] = {{"motor_inertia_kg_m2", s.motorInertia},
+  j["drive"] = {{"model", nameOf(kDriveModels, s.driveModel)},
+                {"motor_inertia_kg_m2", s.motorInertia},
                 {"load_inertia_kg_m2", s.loadInertia},
                 {"input_shaft_stiffness_Nm_per_rad", s.inputShaftStiffness},
                 {"output_shaft_stiffness_Nm_per_rad", s.outputShaftStiffness}};
@@ -184,6 +230,7 @@ nlohmann::ordered_json modelDocument(const GearSystem& s) {
   j["modification"] = {{"pinion", modificationJson(s.modification[0])},
                        {"gear", modificationJson(s.modification[1])}};
   if (!s.face.spur()) j["face"] = faceJson(s.face);
+  if (s.bevel.active()) j["bevel"] = bevelJson(s.bevel);
   nlohmann::ordered_json plots;
   for (std::size_t i = 0; i < kPlotNames.size(); ++i) plots[kPlotNames[i]] = s.plots[i];
   plots["device"] = s.plotDevice;
@@ -304,6 +351,10 @@ ModificationSpec readModification(const DocumentReader& r, const std::string& p)
         r.fail(p + "start_percent", "missing", "one of start_percent, start_roll_deg, start_diameter_m, start_length_m");
       }
       m.amount = r.real(p + "amount_m");
+      if (r.has(p + "root_amount_m")) {  // documents without root relief leave both out
+        m.rootAmount = r.real(p + "root_amount_m");
+        m.rootStartRoll = r.real(p + "root_start_roll_deg") / kDegPerRad;
+      }
       break;
     case ModificationType::Digitised:
       m.points = r.points(p + "points_deg_m");
@@ -334,6 +385,7 @@ FaceSpec readFace(const DocumentReader& r) {
   if (hand != "right" && hand != "left") r.fail("face.hand", "unknown value \"" + hand + "\"", "right or left");
   f.helix.hand = hand == "left" ? HelixHand::Left : HelixHand::Right;
   f.misalignment = r.real("face.misalignment_m");
+  if (r.has("face.slices")) f.slices = r.integer("face.slices");
   for (std::size_t g = 0; g < 2; ++g) {
     const std::string gear = g == 0 ? "pinion" : "gear";
     const std::string p = "face.lead_modification." + gear + ".";
@@ -369,6 +421,32 @@ FaceSpec readFace(const DocumentReader& r) {
   return f;
 }
 
+// The bevel block, written only for a bevel model: absent, a spur pair.
+BevelPair readBevel(const DocumentReader& r) {
+  BevelPair b;
+  if (!r.has("bevel")) return b;
+  b.pinionTeeth = r.integer("bevel.pinion_teeth");
+  b.gearTeeth = r.integer("bevel.gear_teeth");
+  b.shaftAngle = r.real("bevel.shaft_angle_deg") / kDegPerRad;
+  b.outerModule = r.real("bevel.outer_module_m");
+  b.faceWidth = r.real("bevel.face_width_m");
+  b.pressureAngle = r.real("bevel.pressure_angle_deg") / kDegPerRad;
+  b.slices = r.integer("bevel.slices");
+  b.outerNormalBacklash = r.real("bevel.outer_normal_backlash_m");
+  b.addendum = r.real("bevel.addendum");
+  b.clearance = r.real("bevel.clearance");
+  b.edgeRadius = r.real("bevel.edge_radius");
+  b.pinionProfileShift = r.real("bevel.profile_shift");
+  for (const auto& x : r.at("bevel.explicit_slices", nlohmann::json::value_t::array, "a list of slices")) {
+    if (!x.is_object() || !x.contains("module_m") || !x.contains("face_width_m") || !x["module_m"].is_number() ||
+        !x["face_width_m"].is_number()) {
+      r.fail("bevel.explicit_slices", "not a slice: " + x.dump(), "{module_m, face_width_m}");
+    }
+    b.explicitSlices.push_back({x["module_m"].get<double>(), x["face_width_m"].get<double>()});
+  }
+  return b;
+}
+
 }  // namespace
 
 GearSystem readModelDocument(const nlohmann::json& document, const std::string& source) {
@@ -402,6 +480,8 @@ GearSystem readModelDocument(const nlohmann::json& document, const std::string& 
   s.meshDampingRatio = r.real("operating.mesh_damping_ratio");
   s.shaftDampingRatio = r.real("operating.shaft_damping_ratio");
   s.lubricantViscosity = r.real("operating.lubricant_viscosity_Pa_s");
+  // Documents written before the gear-pair model have no drive.model: the 4-DOF drive train.
+  if (r.has("drive.model")) s.driveModel = r.choice("drive.model", kDriveModels);
   s.motorInertia = r.real("drive.motor_inertia_kg_m2");
   s.loadInertia = r.real("drive.load_inertia_kg_m2");
   s.inputShaftStiffness = r.real("drive.input_shaft_stiffness_Nm_per_rad");
@@ -418,6 +498,7 @@ GearSystem readModelDocument(const nlohmann::json& document, const std::string& 
   s.modification[0] = readModification(r, "modification.pinion.");
   s.modification[1] = readModification(r, "modification.gear.");
   s.face = readFace(r);
+  s.bevel = readBevel(r);
   for (std::size_t i = 0; i < kPlotNames.size(); ++i) s.plots[i] = r.integer("plots." + std::string(kPlotNames[i]));
   s.plotDevice = r.integer("plots.device");
   return s;

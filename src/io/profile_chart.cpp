@@ -26,6 +26,49 @@ std::string lower(std::string text) {
   return text;
 }
 
+std::string trimmed(std::string_view text) {
+  const auto begin = text.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) return {};
+  const auto end = text.find_last_not_of(" \t");
+  return std::string(text.substr(begin, end - begin + 1));
+}
+
+namespace {
+
+// A unit as column names write it: µm and μm (micro sign or Greek mu) → um, ° → deg.
+std::string unitSuffixOf(std::string unit) {
+  for (const std::string mu : {"\u00b5", "\u03bc"}) {
+    for (std::size_t at; (at = unit.find(mu)) != std::string::npos;) unit.replace(at, mu.size(), "u");
+  }
+  if (unit == "\u00b0" || unit == "degree" || unit == "degrees") return "deg";
+  return unit;
+}
+
+}  // namespace
+
+std::optional<std::string> bracketUnit(const std::string& cell) {
+  const std::string t = trimmed(cell);
+  if (t.size() < 3) return std::nullopt;
+  const char close = t.back();
+  const char open = close == ']' ? '[' : close == ')' ? '(' : '\0';
+  const auto at = open ? t.rfind(open) : std::string::npos;
+  if (at == std::string::npos) return std::nullopt;
+  return unitSuffixOf(lower(trimmed(t.substr(at + 1, t.size() - at - 2))));
+}
+
+std::string canonicalColumn(const std::string& cell) {
+  std::string t = lower(trimmed(cell));
+  std::string unit;
+  if (const auto u = bracketUnit(t)) {
+    unit = *u;
+    t = trimmed(t.substr(0, t.rfind(t.back() == ']' ? '[' : '(')));
+  }
+  std::string name;
+  for (const char c : t) name += (c == ' ' || c == '-' || c == '\t') ? '_' : c;
+  while (name.find("__") != std::string::npos) name.erase(name.find("__"), 1);
+  return unit.empty() ? name : name + "_" + unit;
+}
+
 std::string pointsText(std::size_t n) { return "(" + std::to_string(n) + " point" + (n == 1 ? "" : "s") + ")"; }
 
 const AxisInfo& axisInfo(ChartAxis axis) {
@@ -100,6 +143,32 @@ std::optional<ChartAxis> parseChartAxis(std::string_view name) {
 }
 
 std::string_view chartAxisName(ChartAxis axis) { return axisInfo(axis).name; }
+
+std::optional<std::vector<std::pair<std::string, std::string>>> parseColumnMapping(std::string_view text,
+                                                                                   std::string* problem) {
+  std::vector<std::pair<std::string, std::string>> mapping;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string item = trimmed(text.substr(from, comma - from));
+    const auto equals = item.find('=');
+    const std::string role = equals == std::string::npos ? item : lower(trimmed(item.substr(0, equals)));
+    const std::string name = equals == std::string::npos ? "" : trimmed(item.substr(equals + 1));
+    const bool known = role == "x" || role == "y" || role == "gear" || role == "tooth" || role == "weight";
+    const bool twice = std::any_of(mapping.begin(), mapping.end(), [&](const auto& m) { return m.first == role; });
+    if (equals == std::string::npos || name.empty() || !known || twice) {
+      if (problem) {
+        *problem = "--columns " + std::string(text) + ": " + item + ": " +
+                   (twice ? "a role given twice" : known || equals == std::string::npos ? "not ROLE=NAME" : "unknown role") +
+                   " (expected x=NAME,y=NAME[,gear=NAME,tooth=NAME,weight=NAME], each role once)";
+      }
+      return std::nullopt;
+    }
+    mapping.emplace_back(role, name);
+    from = comma + 1;
+  }
+  return mapping;
+}
 
 std::vector<ChartSample> GearChart::trace(int index) const {
   std::vector<ChartSample> result;

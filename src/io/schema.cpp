@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "models/gear_system.hpp"
+#include "models/helical_static.hpp"
+#include "models/safety_factors.hpp"
 #include "src/io/numbers.hpp"
 
 namespace gearopt::io {
@@ -85,6 +87,9 @@ void appendFaceKeys(std::vector<KeySpec>& keys) {
   keys.push_back(choice("helical.hand", {"right", "left"}, "right"));
   // f_ma, in the plane of action: the separation across the face, zero at its centre.
   keys.push_back(real("mesh.misalignment", Q::Deviation, anyNumber(), "0"));
+  // The number of thin slices the face is solved as (models/helical_static.hpp); bounded so that
+  // a typo cannot ask for hours of table building.
+  keys.push_back(integer("mesh.slices", {1.0, 400.0, false, false}, std::to_string(kDefaultFaceSlices)));
   for (int g = 0; g < 2; ++g) {
     const std::string p = "lead_modification." + std::string(kGearNames[g]) + ".";
     keys.push_back(real(p + "crowning", Q::Deviation, nonNegative(), "0"));
@@ -102,6 +107,28 @@ void appendFaceKeys(std::vector<KeySpec>& keys) {
     keys.push_back(list(p + "deviation", ValueKind::Matrix, Q::Deviation));
     keys.push_back(real(p + "scale", Q::None, positive(), "1.0"));
   }
+}
+
+// A straight bevel pair by Tredgold slices (MODEL.md §9; models/bevel.hpp): it replaces the spur
+// teeth, module, pressure angle, face width, backlash and tooth proportions. The split is N equal
+// slices, or `slices:` slice by slice (parallel lists, heel first).
+void appendBevelKeys(std::vector<KeySpec>& keys) {
+  using Q = Quantity;
+  keys.push_back(integer("bevel.pinion_teeth", {5.0, kInf, false, true}, ""));
+  keys.push_back(integer("bevel.gear_teeth", {5.0, kInf, false, true}, ""));
+  keys.push_back(real("bevel.shaft_angle_deg", Q::AngleDeg, {0.0, 180.0, true, true}, "90"));
+  keys.push_back(real("bevel.outer_module", Q::Module, positive(), ""));
+  keys.push_back(real("bevel.face_width", Q::Length, positive(), ""));
+  keys.push_back(real("bevel.pressure_angle_deg", Q::AngleDeg, {0.0, 45.0, true, true}, ""));
+  keys.push_back(integer("bevel.slices", {1.0, 64.0, false, false}, "3"));
+  keys.push_back(real("bevel.outer_normal_backlash", Q::Length, nonNegative(), "0"));
+  // Tooth proportions in modules, the same at every cone distance.
+  keys.push_back(real("bevel.addendum", Q::None, positive(), "1.0"));
+  keys.push_back(real("bevel.clearance", Q::None, nonNegative(), "0.25"));
+  keys.push_back(real("bevel.edge_radius", Q::None, nonNegative(), "0.4"));
+  keys.push_back(real("bevel.profile_shift", Q::None, anyNumber(), "0"));
+  keys.push_back(list("slices.module", ValueKind::Numbers, Q::Module));
+  keys.push_back(list("slices.face_width", ValueKind::Numbers, Q::Length));
 }
 
 // The legacy plot-code names, in kPlotNames order (manual lines 36-48).
@@ -140,6 +167,16 @@ std::vector<KeySpec> buildSchema() {
     keys.push_back(real(p + "inertia", Q::Inertia, positive(), "", inertiaNames[g]));
     keys.push_back(real(p + "bore_diameter", Q::Length, nonNegative(), "0"));
     keys.push_back(real(p + "profile_shift", Q::None, anyNumber(), "0"));
+    // Allowable stress numbers (ISO 6336-5) for the safety factors: a named grade
+    // (`material: case-hardened-MQ`, short for `material: {name: ...}`) or the numbers; numbers
+    // given beside a name replace the grade's.
+    std::vector<std::string> grades;
+    for (const IsoMaterial& m : kIsoMaterials) grades.emplace_back(m.name);
+    KeySpec grade = choice(p + "material.name", grades, "");
+    grade.required = false;
+    keys.push_back(grade);
+    keys.push_back(optionalReal(p + "material.sigma_F_lim", Q::Pressure, positive()));
+    keys.push_back(optionalReal(p + "material.sigma_H_lim", Q::Pressure, positive()));
   }
 
   keys.push_back(real("mesh.face_width", Q::Length, positive(), "", "FW"));
@@ -158,10 +195,13 @@ std::vector<KeySpec> buildSchema() {
   keys.push_back(real("operating.shaft_damping_ratio", Q::None, {0.0, 1.0, false, true}, "0.02"));
   keys.push_back(real("operating.lubricant_viscosity_cp", Q::Viscosity, positive(), "10"));
 
-  keys.push_back(real("drive.motor_inertia", Q::Inertia, positive(), "", "zJ(1)"));
-  keys.push_back(real("drive.load_inertia", Q::Inertia, positive(), "", "zJ(4)"));
-  keys.push_back(real("drive.input_shaft_stiffness", Q::TorsionalStiffness, positive(), "", "Sstif"));
-  keys.push_back(real("drive.output_shaft_stiffness", Q::TorsionalStiffness, positive(), "", "Sstif"));
+  // The 4-DOF model needs the four drive-train values (src/io/system_builder.cpp reports them
+  // missing); the gear-pair model uses none of them.
+  keys.push_back(choice("drive.model", {"4-dof", "gear-pair"}, "4-dof"));
+  keys.push_back(optionalReal("drive.motor_inertia", Q::Inertia, positive(), "zJ(1)"));
+  keys.push_back(optionalReal("drive.load_inertia", Q::Inertia, positive(), "zJ(4)"));
+  keys.push_back(optionalReal("drive.input_shaft_stiffness", Q::TorsionalStiffness, positive(), "Sstif"));
+  keys.push_back(optionalReal("drive.output_shaft_stiffness", Q::TorsionalStiffness, positive(), "Sstif"));
 
   keys.push_back(flag("solution.dynamic", "false", "Isoln"));
   keys.push_back(flag("solution.contact_extension", "true", "Isoln"));
@@ -216,6 +256,7 @@ std::vector<KeySpec> buildSchema() {
   }
 
   appendFaceKeys(keys);
+  appendBevelKeys(keys);
 
   for (std::size_t i = 0; i < kPlotNames.size(); ++i) {
     keys.push_back(integer("plots." + std::string(kPlotNames[i]), closed(0, 3), "0", kPlotLegacyNames[i]));

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "src/io/input_files.hpp"
 #include "src/io/schema.hpp"
 
 namespace gearopt::io {
@@ -14,6 +15,11 @@ class YamlReader {
 
   void read(std::string_view text) {
     YAML::Node root;
+    if (const YamlDepth d = yamlDepth(text); d.depth > kMaxYamlDepth) {
+      tree_.problems.push_back({lineOrigin(d.line), yamlDepthText(d)});
+      tree_.readable = false;
+      return;
+    }
     try {
       root = YAML::Load(std::string(text));
     } catch (const YAML::Exception& error) {
@@ -84,6 +90,11 @@ class YamlReader {
   void readSection(const std::string& path, const YAML::Node& keyNode, const YAML::Node& value) {
     tree_.setOrigin(path, origin(keyNode.Mark()));
     if (value.IsNull()) return;  // "pinion:" alone: every key takes its default
+    // A section with a `name` key may be given by its name alone: `material: case-hardened-MQ`.
+    if (const KeySpec* named = findKey(path + ".name"); named && value.IsScalar()) {
+      readValue(*named, keyNode, value);
+      return;
+    }
     if (!value.IsMap()) {
       problem(keyNode.Mark(), problemText(path, valueText(value), "a section must be a map of keys",
                                           "keys among " + childList(path)));

@@ -13,6 +13,8 @@
 
 #include <plstream.h>
 
+#include "src/io/signals.hpp"
+
 namespace gearopt::report {
 
 namespace {
@@ -128,15 +130,18 @@ void requireDriver(const char* device) {
   }
 }
 
-// A temporary file PLplot writes to by name, read back and removed.
+// A temporary file PLplot writes to by name, read back and removed: in the staging folder of the
+// run's output transaction (scratchFolder), so that a killed run leaves it where the next run into
+// the folder removes it, never in $TMPDIR.
 class TemporaryFile {
  public:
   explicit TemporaryFile(const char* suffix) {
-    std::string pattern = (fs::temp_directory_path() / "gearopt-chart-XXXXXX").string() + suffix;
+    const fs::path folder = scratchFolder();
+    std::string pattern = (folder / ".gearopt-chart-XXXXXX").string() + suffix;
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
     const int fd = ::mkstemps(name.data(), static_cast<int>(std::char_traits<char>::length(suffix)));
-    if (fd < 0) throw ChartError("cannot create a temporary file in " + fs::temp_directory_path().string());
+    if (fd < 0) throw ChartError("cannot create a temporary file in " + folder.string());
     ::close(fd);
     path_ = name.data();
   }
@@ -420,6 +425,8 @@ std::string renderWithPlplot(ImageFormat format, const std::function<void(plstre
   }  // ~plstream ends the page and closes the file
   return file.read();
 }
+
+bool drawingStopped() { return signals::received(); }
 
 std::vector<OutputFile> chartFiles(const Chart& chart, const fs::path& folder, const std::string& stem) {
   return {{folder / (stem + ".png"), renderChart(chart, ImageFormat::Png)},

@@ -42,6 +42,20 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
                                "max_dynamic_fillet_stress_pinion_" + stress, "max_dynamic_fillet_stress_gear_" + stress});
   header.push_back("max_dynamic_load_factor");
   for (const double rpm : r.tableSpeeds) header.push_back("dynamic_load_factor_at_" + io::formatNumber(rpm) + "rpm");
+  // What each design costs.
+  const std::string force(u.force.suffix), stiffness(u.stiffness.suffix);
+  header.insert(header.end(), {"max_static_tooth_load_" + force, "max_dynamic_tooth_load_" + force, "loaded_contact_ratio",
+                               "mean_mesh_stiffness_" + stiffness, "gear_pair_mode_Hz",
+                               "max_static_contact_stress_pinion_" + stress, "max_static_contact_stress_gear_" + stress,
+                               "max_dynamic_contact_stress_pinion_" + stress, "max_dynamic_contact_stress_gear_" + stress});
+  const bool allowables = std::any_of(r.designs.begin(), r.designs.end(), [](const DesignEvaluation& d) { return d.cost.allowables; });
+  if (allowables) {
+    for (const char* f : {"S_F", "S_H"}) {
+      for (const char* when : {"static", "dynamic"}) {
+        for (const char* gear : {"pinion", "gear"}) header.push_back(std::string(f) + "_" + when + "_" + gear);
+      }
+    }
+  }
   std::string text;
   for (std::size_t i = 0; i < header.size(); ++i) text += (i ? "," : "") + header[i];
   text += "\n";
@@ -63,6 +77,23 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
             cell(u.stress.fromSI(dyn[0])) + cell(u.stress.fromSI(dyn[1]));
     text += cell(d.maxBandDynamicLoadFactor());
     for (const auto& t : d.tableSpeeds) text += cell(t.dynamicLoadFactor);
+    const DriveMode* mode = gearPairMode(d.cost);
+    text += cell(u.force.fromSI(d.cost.maxStaticToothLoad)) + cell(u.force.fromSI(d.cost.maxDynamicToothLoad)) +
+            cell(d.cost.loadedContactRatio) + cell(u.stiffness.fromSI(d.cost.meanMeshStiffness)) +
+            cell(mode ? mode->frequency : 0.0);
+    for (const auto* v : {&d.cost.staticContact.maxDedendum, &d.cost.maxDynamicContactDedendum}) {
+      text += cell(u.stress.fromSI((*v)[0])) + cell(u.stress.fromSI((*v)[1]));
+    }
+    if (allowables) {
+      for (const bool bending : {true, false}) {
+        for (const SafetyFactors* f : {&d.cost.staticSafety, &d.cost.dynamicSafety}) {
+          for (std::size_t g = 0; g < 2; ++g) {
+            const double v = bending ? f->bending[g] : f->contact[g];
+            text += std::isfinite(v) ? cell(v) : std::string(",");
+          }
+        }
+      }
+    }
     text += "\n";
   }
   files.push_back({folder / names.comparison, text});
@@ -132,6 +163,11 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
     };
     std::string name = rb.objective;
     for (char& c : name) c = c == '-' ? '_' : c;
+    // The dynamic optimum's objective per speed: "dynamic_load_factor", "dynamic_load_N", ...
+    const io::Unit dynamicUnit = study::objectiveUnit(r.dynamicObjective, u);
+    std::string dynamicQuantity(optim::objectiveName(r.dynamicObjective));
+    for (char& c : dynamicQuantity) c = c == '-' ? '_' : c;
+    if (!dynamicUnit.suffix.empty()) dynamicQuantity += "_" + std::string(dynamicUnit.suffix);
     for (std::size_t d = 0; d < rb.designs.size(); ++d) {
       const optim::RobustEvaluation& e = rb.designs[d].ste;
       const std::size_t C = e.caseTorques.size();
@@ -141,16 +177,31 @@ std::vector<OutputFile> comparisonCsvFiles(const ComparisonReport& r, const fs::
         rowOf(r.designs[d].key, name + suffix, e.caseTorques[c], "", e.nominalPerCase[c], samples, value.perSI);
       }
       if (rb.dynamicSpeeds.empty()) continue;
-      const std::vector<double>& v = rb.designs[d].dynamicFactor.speedValues.front();
+      const std::vector<double>& v = rb.designs[d].dynamic.speedValues.front();
       const std::size_t K = rb.dynamicSpeeds.size();
       for (std::size_t k = 0; k < K; ++k) {
         std::vector<double> samples;
         for (std::size_t s = 1; s * K + k < v.size(); ++s) samples.push_back(v[s * K + k]);
-        rowOf(r.designs[d].key, "dynamic_factor", rb.dynamicTorque, io::formatNumber(rb.dynamicSpeeds[k]), v[k], samples,
-              1.0);
+        rowOf(r.designs[d].key, dynamicQuantity, rb.dynamicTorque, io::formatNumber(rb.dynamicSpeeds[k]), v[k], samples,
+              dynamicUnit.perSI);
       }
     }
     files.push_back({folder / names.robust, robust});
+  }
+  // drawing_spec.csv: the K-chart of the drawing spec's design, per gear over its active profile.
+  if (r.drawing) {
+    const std::string dia(u.length.suffix);
+    std::string kText = "gear,diameter_" + dia + ",roll_angle_deg,nominal_" + std::string(u.deviation.suffix) + ",least_" +
+                        std::string(u.deviation.suffix) + ",most_" + std::string(u.deviation.suffix) + "\n";
+    for (std::size_t g = 0; g < 2; ++g) {
+      const optim::GearDrawing& gd = r.drawing->spec.gear[g];
+      for (std::size_t i = 0; i < gd.roll.size(); ++i) {
+        kText += std::string(g == 0 ? "pinion" : "gear") + cell(u.length.fromSI(gd.diameter[i])) +
+                 cell(gd.roll[i] * kDegPerRad) + cell(u.deviation.fromSI(gd.envelope.nominal[i])) +
+                 cell(u.deviation.fromSI(gd.envelope.lower[i])) + cell(u.deviation.fromSI(gd.envelope.upper[i])) + "\n";
+      }
+    }
+    files.push_back({folder / names.drawing, kText});
   }
   // pareto.csv: the front and where each design lies.
   if (r.pareto) {

@@ -1,5 +1,6 @@
 #include "src/report/comparison_table.hpp"
 
+#include "src/report/cost_report.hpp"
 #include "src/report/dynamic_report.hpp"
 #include "src/report/static_report.hpp"
 #include "src/study/dynamic_search.hpp"
@@ -15,12 +16,21 @@ namespace {
 
 Json reliefJson(const std::optional<optim::GearRelief>& relief) {
   if (!relief) return Json{{"shape", "none"}, {"start_roll_deg", nullptr}, {"amount_m", 0.0}};
-  return Json{{"shape", optim::shapeName(relief->shape)},
-              {"start_roll_deg", relief->startRoll * kDegPerRad},
-              {"amount_m", relief->amount}};
+  Json j{{"shape", optim::shapeName(relief->shape)},
+         {"start_roll_deg", relief->startRoll * kDegPerRad},
+         {"amount_m", relief->amount}};
+  if (relief->root) {
+    j["root_start_roll_deg"] = relief->root->startRoll * kDegPerRad;
+    j["root_amount_m"] = relief->root->amount;
+  }
+  return j;
 }
 
 Json gearsJson(const std::array<double, 2>& values) { return Json{{"pinion", values[0]}, {"gear", values[1]}}; }
+
+Json toleranceJson(const optim::GearTolerance& t) {
+  return Json{{"amount_m", t.amount}, {"start_roll_deg", t.startRoll * kDegPerRad}, {"slope_m", t.slope}};
+}
 
 Json searchJson(const SearchRecord& s, const std::string& objective) {
   return Json{{"objective", objective},
@@ -93,6 +103,11 @@ Json comparisonJson(const ComparisonReport& r) {
     e["natural_frequencies_Hz"] = d.naturalFrequencies;
     e["design_speed_dynamic_factor"] = d.designSpeed.dynamicFactor;
     e["design_speed_dynamic_load_factor"] = d.designSpeed.dynamicLoadFactor;
+    e["max_dynamic_objective"] = d.maxBandObjective(r.dynamicObjective);
+    e["worst_speed_rpm"] = d.worstSpeed.rpm;
+    e["cost"] = costJson(d.cost, r.system.pinion.teeth);
+    e["warnings"] = costWarningsJson(d.warnings);
+    e["survey_peaks"] = peaksJson(d.peaks);
     Json curves;
     curves["roll_angle_deg"] = degrees(d.designStatic.rollAngle);
     curves["ste_m"] = d.designStatic.ste;
@@ -119,16 +134,70 @@ Json comparisonJson(const ComparisonReport& r) {
     designs[d.key] = e;
   }
   j["designs"] = designs;
+  j["dynamic_objective"] = optim::objectiveName(r.dynamicObjective);
+  {
+    const Verdict& v = r.verdict;
+    Json verdict;
+    verdict["quietest"] = r.designs[v.quietest].key;
+    verdict["carries_least"] = r.designs[v.leastLoad].key;
+    verdict["lowest_root_stress"] = r.designs[v.lowestRootStress].key;
+    verdict["robust"] = v.robust ? Json(r.designs[*v.robust].key) : Json(nullptr);
+    verdict["drawing_spec"] = r.designs[v.drawing].key;
+    verdict["text"] = verdictText(r);
+    verdict["warnings"] = warningLines(r);
+    j["verdict"] = verdict;
+  }
+  if (r.drawing) {
+    const DrawingRecord& dr = *r.drawing;
+    const optim::ToleranceSynthesis& t = dr.spec.synthesis;
+    Json spec;
+    spec["design"] = r.designs[dr.design].key;
+    spec["objective"] = dr.objective;
+    spec["target"] = t.target;
+    spec["default_target"] = dr.defaultTarget;
+    spec["nominal"] = t.nominal;
+    spec["feasible"] = t.feasible;
+    spec["unbounded"] = t.unbounded;
+    spec["scale"] = t.scale;
+    spec["statistic_upper_bound"] = t.statistic;
+    spec["statistic"] = t.sampleStatistic;
+    spec["samples"] = t.band.samples;
+    spec["wider_scale"] = t.widerScale;
+    spec["wider_statistic_upper_bound"] = t.wider;
+    spec["evaluations"] = t.evaluations;
+    for (std::size_t g = 0; g < 2; ++g) {
+      const optim::GearDrawing& gd = dr.spec.gear[g];
+      Json one;
+      one["shape"] = !gd.relief ? "none" : gd.fitted ? "fitted" : std::string(optim::shapeName(gd.shape));
+      if (gd.relief) {
+        one["ca_m"] = gd.relief->tipAmount;
+        one["start_diameter_m"] = gd.relief->startDiameter;
+        one["start_length_m"] = gd.relief->startLength;
+        one["start_roll_deg"] = gd.relief->startRoll * kDegPerRad;
+      }
+      one["evaluated_band"] = toleranceJson(gd.evaluated);
+      one["widest_band"] = toleranceJson(gd.widest);
+      one["k_chart"] = {{"diameter_m", gd.diameter}, {"roll_deg", degrees(gd.roll)}, {"nominal_m", gd.envelope.nominal},
+                        {"least_m", gd.envelope.lower}, {"most_m", gd.envelope.upper}};
+      spec[g == 0 ? "pinion" : "gear"] = one;
+    }
+    j["drawing_spec"] = spec;
+  }
   Json staticSearch = searchJson(r.staticSearch, "ste-ptp");
   Json runs = Json::array();
   for (const auto& [shapes, value] : r.staticRuns) runs.push_back({{"shapes", shapes}, {"value", value}});
   staticSearch["runs"] = runs;
   j["static_search"] = staticSearch;
-  Json dynamicSearch = searchJson(r.dynamicSearch, "dynamic-factor");
+  Json dynamicSearch = searchJson(r.dynamicSearch, std::string(optim::objectiveName(r.dynamicObjective)));
   dynamicSearch["start_value"] = r.dynamicStartValue;
   dynamicSearch["search_value"] = r.dynamicSearchValue;
   dynamicSearch["search_feasible"] = r.dynamicSearchFeasible;
-  dynamicSearch["kept_static_optimum"] = r.keptStaticOptimum;
+  dynamicSearch["start"] = r.dynamicStart == "unmodified gears" ? "unmodified" : "static_optimum";
+  dynamicSearch["kept_start"] = r.keptStart;
+  dynamicSearch["is_unmodified"] = r.dynamicIsUnmodified;
+  dynamicSearch["gain_below_noise"] = r.dynamicGain.belowNoise;
+  dynamicSearch["noise"] = r.dynamicGain.noise;
+  dynamicSearch["noise_source"] = r.dynamicGain.noiseSource;
   dynamicSearch["unsettled_evaluations"] = r.dynamicUnsettled;
   if (r.plateau.ran) {
     Json tie;
@@ -153,18 +222,19 @@ Json comparisonJson(const ComparisonReport& r) {
     robust["objective"] = rb.objective;
     robust["duty_cycle"] = study::dutyCycleJson(rb.cases, rb.aggregate);
     if (rb.tolerances.active()) robust["tolerances"] = study::tolerancesJson(rb.tolerances);
-    robust["dynamic_factor_torque_Nm"] = rb.dynamicTorque;
-    robust["dynamic_factor_speeds_rpm"] = rb.dynamicSpeeds;
+    robust["dynamic_objective"] = optim::objectiveName(r.dynamicObjective);
+    robust["dynamic_torque_Nm"] = rb.dynamicTorque;
+    robust["dynamic_speeds_rpm"] = rb.dynamicSpeeds;
     Json robustDesigns;
     for (std::size_t d = 0; d < rb.designs.size(); ++d) {
       const RobustDesign& e = rb.designs[d];
       Json one;
       one["ste"] = study::evaluationJson(e.ste);
       if (!rb.dynamicSpeeds.empty()) {
-        Json df = study::evaluationJson(e.dynamicFactor);
+        Json df = study::evaluationJson(e.dynamic);
         // Per speed: the samples' statistics and the design as drawn.
         Json perSpeed = Json::array();
-        const std::vector<double>& values = e.dynamicFactor.speedValues.front();
+        const std::vector<double>& values = e.dynamic.speedValues.front();
         const std::size_t K = rb.dynamicSpeeds.size();
         for (std::size_t k = 0; k < K; ++k) {
           std::vector<double> samples;
@@ -174,7 +244,7 @@ Json comparisonJson(const ComparisonReport& r) {
                               {"worst", st.worst}, {"nominal", values[k]}});
         }
         df["per_speed"] = perSpeed;
-        one["dynamic_factor"] = df;
+        one["dynamic"] = df;
       }
       one["on_bound"] = study::onBoundJson(e.onBound);
       robustDesigns[r.designs[d].key] = one;

@@ -34,9 +34,12 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
       " designs of the same gear pair: the **unmodified** gears, the **static optimum** (the tip relief that "
       "minimises the peak-to-peak static transmission error at the design torque, " +
       torqueLabel(r.torque, u.torque) +
-      "), the **dynamic optimum** (the relief that minimises the largest dynamic factor over the speed band, " +
-      rangeText(r.bandSpeeds, "rpm") + ", searched from the static optimum)" + robustText +
+      "), the **dynamic optimum** (the relief that minimises the max " + dynamicLabel(r.dynamicObjective) +
+      " over the speed band, " + rangeText(r.bandSpeeds, "rpm") +
+      ", searched from the better of the static optimum and the unmodified gears)" + robustText +
       ". Values in the model's units; roll angles are each gear's own, in degrees."});
+  b.push_back(Heading{2, "Verdict"});
+  b.push_back(Paragraph{verdictText(r)});
 
   b.push_back(Heading{2, "Comparison"});
   Table table;
@@ -48,13 +51,22 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
   }
   for (const Row& row : tableRows(r, u)) {
     std::vector<std::string> cells{row.label};
-    cells.insert(cells.end(), row.cells.begin(), row.cells.end());
+    const std::vector<bool> best = bestCells(row);
+    for (std::size_t d = 0; d < row.cells.size(); ++d) cells.push_back(best[d] ? "**" + row.cells[d] + "**" : row.cells[d]);
     table.rows.push_back(std::move(cells));
   }
   b.push_back(std::move(table));
-  b.push_back(Paragraph{dynamicNote(r) + " By construction the dynamic optimum's maximum dynamic factor over the band (" +
-                        num(r.designs[2].maxBandDynamicFactor(), 6) + ") is no higher than the static optimum's (" +
-                        num(r.designs[1].maxBandDynamicFactor(), 6) + ")."});
+  b.push_back(Paragraph{"The best value of each row in bold (the lowest; the highest for the loaded contact ratio, the "
+                        "mesh stiffness and the safety factors)."});
+  if (const std::vector<std::string> warnings = warningLines(r); !warnings.empty()) {
+    b.push_back(Heading{3, "Warnings"});
+    b.push_back(BulletList{warnings});
+  }
+  b.push_back(Paragraph{dynamicNote(r) + " By construction the dynamic optimum's max " + dynamicLabel(r.dynamicObjective) +
+                        " over the band (" + num(r.designs[2].maxBandObjective(r.dynamicObjective), 6) +
+                        ") is no higher than the static optimum's (" +
+                        num(r.designs[1].maxBandObjective(r.dynamicObjective), 6) + ") or, when the search started "
+                        "there, the unmodified gears' (" + num(r.designs[0].maxBandObjective(r.dynamicObjective), 6) + ")."});
   if (const std::string note = plateauNote(r); !note.empty()) b.push_back(Paragraph{note});
   if (const std::string note = robustNote(r); !note.empty()) b.push_back(Paragraph{note});
   if (const std::string gaps = surveyGaps(r); !gaps.empty()) b.push_back(Paragraph{gaps});
@@ -64,7 +76,20 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
                         num(r.designs[0].designStatic.stePtp / r.designs[1].designStatic.stePtp, 3) +
                         " times lower than the unmodified gears'."});
 
-  if (!figures.empty()) {
+  {
+    BulletList peaks;
+    for (const DesignEvaluation& d : r.designs) peaks.items.push_back(d.title + ": " + peaksText(d, u));
+    b.push_back(Heading{3, "Survey peaks"});
+    b.push_back(Paragraph{"Each peak of the speed survey's max dynamic load factor named as a mode of the design's own "
+                          "drive train met by a mesh harmonic h whose STE harmonic carries at least " +
+                          num(100.0 * kHarmonicShare, 2) + " % of the STE's power (within " +
+                          num(100.0 * kAttributionBand, 2) + " % of that resonance's speed):"});
+    b.push_back(std::move(peaks));
+  }
+  // The profile-tolerance chart goes with the drawing spec at the end.
+  std::vector<Figure> charts, drawingFigures;
+  for (const Figure& f : figures) (f.file.rfind("profile_tolerance", 0) == 0 ? drawingFigures : charts).push_back(f);
+  if (!charts.empty()) {
     b.push_back(Heading{2, "Charts"});
     std::string colours;
     for (std::size_t d = 0; d < r.designs.size(); ++d) {
@@ -74,7 +99,7 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
     b.push_back(Paragraph{"The " + std::string(r.designs.size() == 4 ? "four" : "three") +
                           " designs overlaid, one colour per design (" + colours +
                           "), from the same data as the CSV files; values in the model's units."});
-    for (const Figure& f : figures) {
+    for (const Figure& f : charts) {
       b.push_back(Heading{3, f.alt});
       b.push_back(f);
     }
@@ -93,8 +118,16 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
   file(names.comparison,
        "the table above, one row per design (`design` = unmodified, static_optimum, dynamic_optimum): relief per "
        "gear, PTP STE at the design torque and at each torque of the band, the max dynamic factor over the speed "
-       "band and at each table speed, contact loss (1/0), max static and dynamic fillet stress per gear (" +
-           std::string(fu.deviation.label) + ", " + std::string(fu.stress.label) + ")");
+       "band and at each table speed, contact loss (1/0), max static and dynamic fillet stress per gear, the max "
+       "dynamic load factor, and what each design costs: max static and dynamic tooth load, loaded contact ratio, "
+       "mean mesh stiffness, gear-pair mode, static and dynamic contact stress per gear (and the safety factors "
+       "when the model gives allowables) (" +
+           std::string(fu.deviation.label) + ", " + std::string(fu.stress.label) + ", " + std::string(fu.force.label) + ")");
+  if (r.drawing) {
+    file(names.drawing, "the drawing spec's profile-tolerance (K-) chart: per gear the diameter (" +
+                            std::string(fu.length.label) + "), the roll angle (deg), the relief as drawn and the least "
+                            "and most material removed inside the widest band (" + std::string(fu.deviation.label) + ")");
+  }
   file(names.ste, "STE over one mesh cycle at the design torque: pinion roll angle (deg), then each design's STE (" +
                       std::string(fu.deviation.label) + ")");
   file(names.harris, "Harris map: torque (" + std::string(fu.torque.label) + "), then each design's PTP STE (" +
@@ -105,7 +138,7 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
                      "(max tooth load / W) and the response type");
   if (r.robust) {
     file(names.robust, "each design on the tolerance samples: `design`, `quantity` (the objective per duty-cycle "
-                       "case, the dynamic factor per speed), torque (" + std::string(fu.torque.label) +
+                       "case, the dynamic optimum's objective per speed), torque (" + std::string(fu.torque.label) +
                        "), rpm, then the value as drawn, mean, sd, 5th percentile, median, 95th percentile and worst");
   }
   if (r.pareto) file(names.pareto, "the Pareto front (one row per point, the knee flagged) and each design's two values");
@@ -165,6 +198,24 @@ Document comparisonDocument(const ComparisonReport& r, const ReportFileNames& na
                         "`, as used (the keys it gives, in its own units, each with its unit; every other key has "
                         "its default):"});
   b.push_back(CodeBlock{"yaml", r.modelText});
+  if (r.drawing) {
+    b.push_back(Heading{2, "Drawing spec: " + r.designs[r.drawing->design].title});
+    b.push_back(Paragraph{"The tip relief of the " + r.designs[r.drawing->design].title +
+                          " as ISO 21771 states it (C_a at the tip, d_Ca where the relief starts, L_Ca its length "
+                          "along the path of contact from the tip; the shapes' equations in docs/models.md), with "
+                          "the tolerance band it was evaluated on and the widest band that keeps its robust "
+                          "statistic under the target."});
+    Table spec;
+    spec.header = {"", "pinion", "gear"};
+    spec.rightAligned = {false, true, true};
+    for (const auto& row : drawingRows(r)) spec.rows.push_back({row[0], row[1], row[2]});
+    b.push_back(std::move(spec));
+    b.push_back(Paragraph{drawingNote(r)});
+    for (const Figure& f : drawingFigures) {
+      b.push_back(Heading{3, f.alt});
+      b.push_back(f);
+    }
+  }
   b.push_back(Paragraph{"Written by gearopt " + r.version + "."});
   return doc;
 }

@@ -139,9 +139,12 @@ std::vector<std::string> modeLines(const DriveTrain& drive, double lo, double hi
     for (const double rpm : harmonicResonanceSpeeds(drive.pinionTeeth, m.frequency)) {
       speeds += (speeds.empty() ? "" : ", ") + io::significant(rpm, 5) + (rpm >= lo && rpm <= hi ? "*" : "");
     }
-    lines.push_back(io::padLeft(io::significant(m.frequency, 5), 8) + " Hz  " + modeTitle(m) + " (strain energy: input shaft " +
-                    io::significant(100.0 * m.energyShare[0], 2) + " %, mesh " + io::significant(100.0 * m.energyShare[1], 2) +
-                    " %, output shaft " + io::significant(100.0 * m.energyShare[2], 2) + " %), damping " +
+    const std::string energy = drive.model == DriveModel::GearPair
+                                   ? "(the gear pair alone: all strain energy in the mesh)"
+                                   : "(strain energy: input shaft " + io::percent(m.energyShare[0]) + " %, mesh " +
+                                         io::percent(m.energyShare[1]) + " %, output shaft " +
+                                         io::percent(m.energyShare[2]) + " %)";
+    lines.push_back(io::padLeft(io::significant(m.frequency, 5), 8) + " Hz  " + modeTitle(m) + " " + energy + ", damping " +
                     io::significant(100.0 * m.dampingRatio, 3) + " %; mesh harmonics 1-" + std::to_string(kMaxHarmonic) +
                     " meet it at " + speeds + " rpm");
   }
@@ -183,6 +186,7 @@ std::string dynamicSummary(const DynamicReport& report) {
   text += "\nDynamic response\n";
   text += kColumns.row("dynamic factor", io::significant(r.dynamicFactor, 5), "(max dynamic / max static load on one tooth pair)");
   text += kColumns.row("dynamic load factor", io::significant(r.dynamicLoadFactor, 5), "(max dynamic load on one tooth pair / W)");
+  text += kColumns.row("dynamic mesh-torque factor", io::significant(r.dynamicMeshTorqueFactor, 5), "(max total mesh torque / applied torque)");
   text += kColumns.row("max load on one tooth pair", "dynamic " + io::withUnit(u.force.fromSI(r.maxDynamicLoad), u.force.label),
               "static " + io::withUnit(u.force.fromSI(r.maxStaticLoad), u.force.label));
   text += kColumns.row("transmitted load W", io::withUnit(u.force.fromSI(r.transmittedLoad), u.force.label));
@@ -234,6 +238,8 @@ nlohmann::ordered_json dynamicJson(const DynamicReport& report) {
   j["mesh_frequency_Hz"] = r.meshFrequency;
   j["dynamic_factor"] = r.dynamicFactor;
   j["dynamic_load_factor"] = r.dynamicLoadFactor;
+  j["dynamic_mesh_torque_factor"] = r.dynamicMeshTorqueFactor;
+  j["max_dynamic_mesh_torque_Nm"] = r.maxDynamicMeshTorque;
   j["settled"] = r.settled;
   j["response"] = responseName(r.response, r.orbitPeriods);
   j["max_dynamic_load_N"] = r.maxDynamicLoad;
@@ -290,6 +296,7 @@ nlohmann::ordered_json dynamicJson(const DynamicReport& report) {
                    {"ste_m", r.steSpectrum},
                    {"dte_m", r.dteSpectrum},
                    {"load_N", r.loadSpectrum}};
+  j["interrupted"] = false;  // a complete document (a signal while the charts are drawn: true)
   return j;
 }
 
@@ -297,6 +304,49 @@ std::vector<OutputFile> dynamicCsvFiles(const DynamicReport& report, const std::
   const io::UnitSet u = io::fileUnits(report.system.units);
   return {{folder / "mesh_cycle.csv", meshCycleTable(report.result, u)},
           {folder / "spectra.csv", spectraTable(report.result, u)}};
+}
+
+std::vector<std::string> peakLines(const std::vector<PeakAttribution>& peaks, const io::UnitSet& u) {
+  std::vector<std::string> lines;
+  for (const PeakAttribution& p : peaks) {
+    std::string line = io::significant(p.rpm, 5) + " rpm (" + io::significant(p.value, 4) + "): ";
+    line += p.attributed ? std::string(modeKindName(p.kind)) + " mode " + io::significant(p.naturalFrequency, 5) +
+                               " Hz met by mesh harmonic " + std::to_string(p.harmonic) + " (at " +
+                               io::significant(p.resonanceRpm, 5) + " rpm; STE harmonic " +
+                               io::significant(u.deviation.fromSI(p.harmonicAmplitude), 3) + " " + std::string(u.deviation.label) +
+                               ", " + io::significant(100.0 * p.harmonicShare, 3) + " % of its power)"
+                         : "no mode met by a mesh harmonic the STE carries within " + io::significant(100.0 * kAttributionBand, 2) +
+                               " % of its speed";
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+nlohmann::ordered_json peaksJson(const std::vector<PeakAttribution>& peaks) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const PeakAttribution& p : peaks) {
+    nlohmann::ordered_json one{{"rpm", p.rpm}, {"value", p.value}, {"attributed", p.attributed}};
+    if (p.attributed) {
+      one["mode"] = p.mode;
+      one["mode_kind"] = modeKindName(p.kind);
+      one["natural_frequency_Hz"] = p.naturalFrequency;
+      one["harmonic"] = p.harmonic;
+      one["ste_harmonic_amplitude_m"] = p.harmonicAmplitude;
+      one["ste_harmonic_share"] = p.harmonicShare;
+      one["resonance_rpm"] = p.resonanceRpm;
+      one["mismatch"] = p.mismatch;
+    }
+    list.push_back(one);
+  }
+  return list;
+}
+
+nlohmann::ordered_json harmonicsJson(const std::vector<MeshHarmonic>& harmonics) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const MeshHarmonic& h : harmonics) {
+    list.push_back({{"harmonic", h.harmonic}, {"ste_amplitude_m", h.amplitude}, {"share", h.share}});
+  }
+  return list;
 }
 
 std::string sweepSummary(const SweepReport& report) {
@@ -336,6 +386,18 @@ std::string sweepSummary(const SweepReport& report) {
             " rpm\n";
   }
   if (added > 0) text += "  " + std::to_string(added) + " speeds added around peaks and resonances (marked +)\n";
+  if (report.peaks && report.harmonics) {
+    std::string harmonics;
+    for (const MeshHarmonic& h : *report.harmonics) {
+      harmonics += (harmonics.empty() ? "" : ", ") + std::to_string(h.harmonic) + " (" + io::significant(100.0 * h.share, 3) + " %)";
+    }
+    text += "  peaks of the dynamic factor, each as a mode met by a mesh harmonic h whose STE harmonic carries at "
+            "least " + io::significant(100.0 * kHarmonicShare, 2) + " % of the STE's power (here h = " +
+            (harmonics.empty() ? std::string("none") : harmonics) + "):\n";
+    const std::vector<std::string> lines = peakLines(*report.peaks, u);
+    if (lines.empty()) text += "    none\n";
+    for (const std::string& line : lines) text += "    " + line + "\n";
+  }
   text += "\n";
   const std::vector<std::pair<std::string, std::size_t>> columns = {
       {"rpm", 10},
@@ -387,6 +449,7 @@ nlohmann::ordered_json sweepJson(const SweepReport& report) {
   j["rpm"] = series([](const DynamicResult& r) { return r.rpm; });
   j["dynamic_factor"] = series([](const DynamicResult& r) { return r.dynamicFactor; });
   j["dynamic_load_factor"] = series([](const DynamicResult& r) { return r.dynamicLoadFactor; });
+  j["dynamic_mesh_torque_factor"] = series([](const DynamicResult& r) { return r.dynamicMeshTorqueFactor; });
   j["max_dynamic_load_N"] = series([](const DynamicResult& r) { return r.maxDynamicLoad; });
   j["contact_loss"] = series([](const DynamicResult& r) { return r.contactLoss; });
   j["settled"] = series([](const DynamicResult& r) { return r.settled; });
@@ -399,6 +462,8 @@ nlohmann::ordered_json sweepJson(const SweepReport& report) {
   }
   j["natural_frequencies_Hz"] = report.drive.naturalFrequencies;
   j["resonance_speeds_rpm"] = resonanceSpeedsOf(report.drive);
+  if (report.harmonics) j["ste_harmonics"] = harmonicsJson(*report.harmonics);
+  if (report.peaks) j["peaks"] = peaksJson(*report.peaks);
   j["modes"] = modesJson(report.drive);
   j["transmitted_load_N"] = results.empty() ? 0.0 : results.front().transmittedLoad;
   j["undamped"] = std::any_of(results.begin(), results.end(), [](const DynamicResult& r) { return r.undamped; });
@@ -432,7 +497,7 @@ std::vector<OutputFile> sweepCsvFiles(const SweepReport& report, const std::file
                   "back_contact", "dte_ptp_" + l, "mesh_efficiency", "converged", "periods", "dynamic_load_factor",
                   "settled", "response", "orbit_periods", "peak_load_p99_" + f, "peak_load_spread",
                   "contact_loss_fraction", "dte_rms_" + l, "refined", "warm_start", "transient_periods",
-                  "statistics_periods"});
+                  "statistics_periods", "dynamic_mesh_torque_factor"});
   const auto n = [](double v) { return io::formatNumber(v); };
   const auto flag = [](bool b) { return std::string(b ? "1" : "0"); };
   for (const auto& r : report.results) {
@@ -442,7 +507,8 @@ std::vector<OutputFile> sweepCsvFiles(const SweepReport& report, const std::file
                     responseName(r.response, r.orbitPeriods), std::to_string(r.orbitPeriods),
                     n(u.force.fromSI(r.periodPeakP99)), n(r.periodPeakSpread), n(r.contactLossFraction),
                     n(u.deviation.fromSI(r.dteRms)), flag(r.refined), flag(r.warmStarted),
-                    std::to_string(r.transientPeriods), std::to_string(r.statisticsPeriods)});
+                    std::to_string(r.transientPeriods), std::to_string(r.statisticsPeriods),
+                    n(r.dynamicMeshTorqueFactor)});
   }
   return {{folder / "sweep.csv", table.text()}};
 }

@@ -229,6 +229,7 @@ Json fitJson(const Trace& trace, const optim::ProfileFit& f) {
   j["rms_residual_m"] = f.rmsResidual;
   j["max_residual_m"] = f.maxResidual;
   j["points"] = trace.points.size();
+  j["points_fitted"] = f.pointsFitted;  // fewer than points on a chart of more than 50 000
   j["max_residual_roll_deg"] = trace.points[f.maxResidualIndex].roll * kDegPerRad;
   j["noise_sigma_m"] = f.noiseSigma;
   j["loss_scale_m"] = f.lossScale;
@@ -536,8 +537,9 @@ std::string fitSummary(const io::ProfileChart& chart, const std::vector<GearFit>
   }
   if (check) {
     const double torque = check->torque / io::siFactor(io::Quantity::Torque, check->units);
-    const double lengthPer = io::siFactor(io::Quantity::Length, check->units);
-    const std::string unit(io::unitLabel(io::Quantity::Length, check->units));
+    // STE is a deviation: µm in a metric model, as every other summary prints it.
+    const double lengthPer = io::siFactor(io::Quantity::Deviation, check->units);
+    const std::string unit(io::unitLabel(io::Quantity::Deviation, check->units));
     const double change = (check->steFitted - check->steOriginal) / check->steOriginal * 100.0;
     s << "\nModel " << check->name << " at " << io::formatNumber(torque) << " "
       << io::unitLabel(io::Quantity::Torque, check->units) << ": PTP STE "

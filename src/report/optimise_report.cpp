@@ -1,6 +1,9 @@
 #include "src/report/optimise_report.hpp"
 
+#include <algorithm>
+
 #include "src/io/display_units.hpp"
+#include "src/report/cost_report.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/schema.hpp"
 #include "src/io/text.hpp"
@@ -21,13 +24,21 @@ Json gearJson(const optim::ShapeRun& run, const Modification& fixed, const GearS
     j["start_roll_deg"] = design->startRoll * kDegPerRad;
     j["amount_m"] = design->amount;
     j["shape"] = optim::shapeName(design->shape);
+    if (design->root) {
+      j["root_start_roll_deg"] = design->root->startRoll * kDegPerRad;
+      j["root_amount_m"] = design->root->amount;
+    }
     j["designed"] = true;
     return j;
   }
   const Deviation& d = fixed.gear[static_cast<std::size_t>(g)];
-  if (const auto* relief = std::get_if<TipRelief>(&d)) {
+  if (const TipRelief* relief = tipReliefOf(d)) {
     j["start_roll_deg"] = relief->startRoll * kDegPerRad;
     j["amount_m"] = relief->amount;
+  }
+  if (const auto* both = std::get_if<ProfileRelief>(&d)) {
+    j["root_start_roll_deg"] = both->root.startRoll * kDegPerRad;
+    j["root_amount_m"] = both->root.amount;
   }
   j["shape"] = modificationTypeName(system.modification[static_cast<std::size_t>(g)].type);
   j["designed"] = false;
@@ -63,11 +74,18 @@ std::string historyCsv(const OptimiseReport& report) {
   const std::string valueSuffix = value.suffix.empty() ? "" : "_" + std::string(value.suffix);
   std::string text = "run,shapes,evaluation,stage,value" + valueSuffix + ",best" + valueSuffix +
                      ",feasible,pinion_start_roll_deg,pinion_amount_" + std::string(u.deviation.suffix) +
-                     ",gear_start_roll_deg,gear_amount_" + std::string(u.deviation.suffix) + "\n";
+                     ",gear_start_roll_deg,gear_amount_" + std::string(u.deviation.suffix);
+  const bool root = s.relief.reliefs.root;
+  if (root) {
+    text += ",pinion_root_start_roll_deg,pinion_root_amount_" + std::string(u.deviation.suffix) +
+            ",gear_root_start_roll_deg,gear_root_amount_" + std::string(u.deviation.suffix);
+  }
+  text += "\n";
   int offset = 0;
   for (std::size_t r = 0; r < result.runs.size(); ++r) {
     const optim::ShapeRun& run = result.runs[r];
-    const optim::ReliefProblem problem(report.geometry, s.relief.variables, run.shapes, s.relief.bounds, report.fixed);
+    const optim::ReliefProblem problem(report.geometry, s.relief.variables, run.shapes, s.relief.bounds, report.fixed,
+                                       s.relief.reliefs);
     for (const auto& h : run.summary.history) {
       const auto design = problem.design(h.x.data());
       text += std::to_string(r) + "," + optim::shapesName(run.shapes, s.relief.variables) + "," +
@@ -79,6 +97,12 @@ std::string historyCsv(const OptimiseReport& report) {
         text += gear ? "," + io::formatNumber(gear->startRoll * kDegPerRad) + "," +
                            io::formatNumber(u.deviation.fromSI(gear->amount))
                      : std::string(",,");
+      }
+      for (const auto& gear : design) {
+        if (!root) break;
+        text += gear && gear->root ? "," + io::formatNumber(gear->root->startRoll * kDegPerRad) + "," +
+                                         io::formatNumber(u.deviation.fromSI(gear->root->amount))
+                                   : std::string(",,");
       }
       text += "\n";
     }
@@ -200,6 +224,25 @@ std::string optimiseSummary(const OptimiseReport& report, const fs::path& folder
           io::significant(unmodified / best, 3) + "×)\n";
   text += "  " + std::to_string(result.evaluations) + " evaluations in " + io::significant(result.seconds, 3) +
           " s; results in " + folder.string() + "/\n";
+  if (report.bestCost) {
+    const io::UnitSet cu = io::summaryUnits(s.model.system.units);
+    const double designTorque = s.objective.torque;
+    const double bandLo = s.speeds.empty() ? 0.0 : *std::min_element(s.speeds.begin(), s.speeds.end());
+    const double bandHi = s.speeds.empty() ? 0.0 : *std::max_element(s.speeds.begin(), s.speeds.end());
+    text += "\n  What the optimum costs at " + io::significant(cu.torque.fromSI(designTorque), 6) + " " +
+            std::string(cu.torque.label) +
+            (s.speeds.empty()    ? std::string()
+             : bandLo == bandHi ? " and " + io::formatNumber(bandLo) + " rpm"
+                                : ", over " + io::formatNumber(bandLo) + "–" + io::formatNumber(bandHi) + " rpm") +
+            ":\n";
+    for (const std::string& line :
+         costLines(*report.bestCost, *report.noneCost, cu, s.model.system.pinion.teeth, !s.speeds.empty())) {
+      text += "    " + line + "\n";
+    }
+    for (const CostWarning& w : *report.costWarnings) {
+      text += "  WARNING: " + costWarningText("the optimum", w, *report.bestCost, cu) + "\n";
+    }
+  }
   if (!report.designs.keys.empty()) text += designsText(s, report.designs);
   if (report.interrupted) {
     text += "\nINTERRUPTED after " + std::to_string(result.evaluations) +
@@ -227,9 +270,18 @@ Json optimiseJson(const OptimiseReport& report) {
   bestJson["gear"] = gearJson(best, fixed, system, 1);
   bestJson["feasible"] = best.summary.feasible;
   bestJson["on_bound"] = study::onBoundJson(bestOnBound);
+  if (report.bestCost) {
+    bestJson["cost"] = costJson(*report.bestCost, system.pinion.teeth);
+    bestJson["warnings"] = costWarningsJson(*report.costWarnings);
+  }
   json["best"] = bestJson;
   json["baseline"] = Json{{"value", baseline}};
   json["unmodified"] = Json{{"value", unmodified}};
+  if (report.noneCost) {
+    json["unmodified"]["cost"] = costJson(*report.noneCost, system.pinion.teeth);
+    json["cost_torque_Nm"] = s.objective.torque;
+    json["cost_speeds_rpm"] = s.speeds;
+  }
   json["study"] = s.name;
   json["model"] = s.modelPath.filename().string();
   json["torque_Nm"] = s.objective.torque;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/design_cost.hpp"
 #include "models/geometry.hpp"
 #include "optim/relief_search.hpp"
 #include "optim/robust_objective.hpp"
@@ -44,6 +45,11 @@ struct OptimiseReport {
   double unmodified = 0.0;    // and of none
   const DesignSet& designs;   // empty without a duty cycle or tolerances
   bool interrupted = false;
+  // What the optimum and the unmodified gears cost at the design torque over the study's speeds,
+  // and the warnings of the comparison (none: not reported).
+  const DesignCost* bestCost = nullptr;
+  const DesignCost* noneCost = nullptr;
+  const std::vector<CostWarning>* costWarnings = nullptr;
 };
 
 // Everything but "run".

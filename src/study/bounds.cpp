@@ -13,6 +13,8 @@ optim::ReliefBounds resolveBounds(const Study& study, const MeshTables& tables) 
   for (std::size_t g = 0; g < 2; ++g) {
     if (study.boundOverrides[g].startRoll) bounds[g].startRoll = *study.boundOverrides[g].startRoll;
     if (study.boundOverrides[g].amount) bounds[g].amount = *study.boundOverrides[g].amount;
+    if (study.boundOverrides[g].rootStartRoll) bounds[g].rootStartRoll = *study.boundOverrides[g].rootStartRoll;
+    if (study.boundOverrides[g].rootAmount) bounds[g].rootAmount = *study.boundOverrides[g].rootAmount;
   }
   if (study.relief.variables == optim::DesignVariables::Tied) {
     const auto emptyMeet = [](optim::Interval a, optim::Interval b) {
@@ -21,6 +23,8 @@ optim::ReliefBounds resolveBounds(const Study& study, const MeshTables& tables) 
     std::string what;
     if (emptyMeet(bounds[0].startRoll, bounds[1].startRoll)) what = "start_roll_deg";
     if (emptyMeet(bounds[0].amount, bounds[1].amount)) what = "amount";
+    if (study.relief.reliefs.root && emptyMeet(bounds[0].rootStartRoll, bounds[1].rootStartRoll)) what = "root_start_roll_deg";
+    if (study.relief.reliefs.root && emptyMeet(bounds[0].rootAmount, bounds[1].rootAmount)) what = "root_amount";
     if (!what.empty()) {
       throw InputError(study.boundsWhere + ": design.bounds = (pinion and gear " + what +
                        "): no common range for a tied design (expected overlapping pinion and gear bounds)");

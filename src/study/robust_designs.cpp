@@ -30,6 +30,7 @@ io::Unit objectiveUnit(optim::ObjectiveKind kind, const io::UnitSet& units) {
     case optim::ObjectiveKind::SteBand:
     case optim::ObjectiveKind::DteRms: return units.deviation;  // µm for metric
     case optim::ObjectiveKind::DynamicLoad: return units.force;
+    case optim::ObjectiveKind::DynamicFilletStress: return units.stress;
     case optim::ObjectiveKind::DynamicFactor:
     case optim::ObjectiveKind::DynamicLoadFactor:
     case optim::ObjectiveKind::DynamicLoadRms: break;
@@ -57,7 +58,7 @@ std::vector<OnBound> onBound(const optim::ReliefProblem& problem, const std::vec
 
 std::vector<OnBound> onBound(const optim::ShapeRun& run, const MeshGeometry& geometry,
                              const optim::ReliefStudySettings& relief, const Modification& fixed) {
-  const optim::ReliefProblem problem(geometry, relief.variables, run.shapes, relief.bounds, fixed);
+  const optim::ReliefProblem problem(geometry, relief.variables, run.shapes, relief.bounds, fixed, relief.reliefs);
   return onBound(problem, run.summary.x);
 }
 
@@ -87,11 +88,15 @@ std::string onBoundText(const std::vector<OnBound>& flags, const std::string& le
 Json reliefJson(const Modification& mod, const GearSystem& system, int gear, bool designed) {
   Json j;
   const auto g = static_cast<std::size_t>(gear);
-  if (const auto* relief = std::get_if<TipRelief>(&mod.gear[g])) {
+  if (const TipRelief* relief = tipReliefOf(mod.gear[g])) {
     j["start_roll_deg"] = relief->startRoll * kDegPerRad;
     j["amount_m"] = relief->amount;
     j["shape"] = designed ? std::string(optim::shapeName(relief->shape))
                           : std::string(modificationTypeName(system.modification[g].type));
+    if (const auto* both = std::get_if<ProfileRelief>(&mod.gear[g])) {
+      j["root_start_roll_deg"] = both->root.startRoll * kDegPerRad;
+      j["root_amount_m"] = both->root.amount;
+    }
   } else if (std::holds_alternative<NoDeviation>(mod.gear[g])) {
     j["shape"] = "none";
   } else {
@@ -134,6 +139,12 @@ std::string designModelYaml(const io::ModelTree& source, UnitSystem units,
     tree.setScalar(prefix + "type", std::string(optim::shapeName(relief->shape)), origin);
     tree.setScalar(prefix + "start_roll_deg", io::formatReal(relief->startRoll * kDegPerRad), origin);
     tree.setScalar(prefix + "amount", io::formatReal(relief->amount / deviationFactor), origin);
+    if (relief->root) {
+      tree.setScalar(prefix + "root_start_roll_deg", io::formatReal(relief->root->startRoll * kDegPerRad), origin);
+      tree.setScalar(prefix + "root_amount", io::formatReal(relief->root->amount / deviationFactor), origin);
+    } else {
+      for (const char* key : {"root_start_roll_deg", "root_amount"}) tree.erase(prefix + key);
+    }
   }
   return io::writeYamlModel(tree, header);
 }

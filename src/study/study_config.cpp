@@ -1,9 +1,12 @@
 #include "src/study/study_config.hpp"
 
 #include "models/errors.hpp"
+#include "src/io/input_files.hpp"
 #include "src/io/schema.hpp"
 #include "src/io/speed_range.hpp"
+#include "src/io/system_builder.hpp"
 #include "src/io/units.hpp"
+#include "src/io/yaml_reader.hpp"
 #include "src/study/study_reader.hpp"
 
 namespace gearopt::study {
@@ -20,7 +23,7 @@ std::vector<std::string> studyKeyNames() {
 }
 
 Study loadStudy(const fs::path& file, const StudyOverrides& overrides) {
-  const std::string text = io::readTextFile(file);  // throws "FILE: cannot read: …"
+  const std::string text = io::readTextFile(file, io::InputKind::Study);  // throws "FILE: cannot read: …"
   return loadStudyText(text, file.string(), file.parent_path(), file.stem().string(), true, overrides);
 }
 
@@ -36,24 +39,45 @@ Study loadStudyText(const std::string& text, const std::string& named, const fs:
   if (study.name.empty() || study.name.find('/') != std::string::npos || study.name == "." || study.name == "..") {
     r.problem(r.line("name"), "name", study.name, "not usable as a folder name", "a name without '/'");
   }
-  const auto model = r.text("model");
+  // The model may be given inline, as a map of its keys (a Python study dict holding a model
+  // dict): read as a YAML model of its own, its messages naming "<study>: model".
+  const Entry* inlineModel = r.find("model");
+  if (inlineModel && !inlineModel->node.IsMap()) inlineModel = nullptr;
+  if (inlineModel) {
+    YAML::Emitter out;
+    out << inlineModel->node;
+    io::ModelTree tree = io::parseYamlModel(out.c_str(), named + ": model");
+    tree.forgetLines();
+    study.modelPath = "model";
+    try {
+      GearSystem system = io::buildGearSystem(tree);
+      study.model = io::LoadedModel{std::move(tree), std::move(system)};
+    } catch (const InputError& error) {
+      std::vector<std::string> all = r.messages();
+      all.insert(all.end(), error.messages().begin(), error.messages().end());
+      throw InputError(all);
+    }
+  }
+  const auto model = inlineModel ? std::optional<std::string>("model") : r.text("model");
   if (!model) {
     if (!r.find("model")) r.problem(1, "model", "(missing)", "required", "the path of a model file, relative to the study");
     throw InputError(r.messages());
   }
-  study.modelPath = (folder / *model).lexically_normal();
-  if (model->empty()) {
-    r.problem(r.line("model"), "model", "(empty)", "required", "the path of a model file, relative to the study");
-    throw InputError(r.messages());
-  }
-  // The model decides the unit system of every value below; its own problems come with its
-  // own file and line.
-  try {
-    study.model = io::loadModel(study.modelPath);
-  } catch (const InputError& error) {
-    std::vector<std::string> all = r.messages();
-    all.insert(all.end(), error.messages().begin(), error.messages().end());
-    throw InputError(all);
+  if (!inlineModel) {
+    study.modelPath = (folder / *model).lexically_normal();
+    if (model->empty()) {
+      r.problem(r.line("model"), "model", "(empty)", "required", "the path of a model file, relative to the study");
+      throw InputError(r.messages());
+    }
+    // The model decides the unit system of every value below; its own problems come with its
+    // own file and line.
+    try {
+      study.model = io::loadModel(study.modelPath);
+    } catch (const InputError& error) {
+      std::vector<std::string> all = r.messages();
+      all.insert(all.end(), error.messages().begin(), error.messages().end());
+      throw InputError(all);
+    }
   }
   const UnitSystem units = study.model.system.units;
   const auto unit = [&](io::Quantity q) { return std::string(io::unitLabel(q, units)); };
@@ -232,11 +256,36 @@ Study loadStudyText(const std::string& text, const std::string& named, const fs:
       }
     }
   }
+  // Which reliefs: [tip] (default), [root] or [tip, root].
+  if (const Entry* e = r.find("design.relief")) {
+    const std::string expected = "[tip], [root] or [tip, root]";
+    optim::ReliefKinds kinds{false, false};
+    bool valid = e->node.IsSequence() && e->node.size() >= 1 && e->node.size() <= 2;
+    for (std::size_t i = 0; valid && i < e->node.size(); ++i) {
+      const std::string kind = e->node[i].IsScalar() ? e->node[i].Scalar() : "";
+      bool& slot = kind == "tip" ? kinds.tip : kinds.root;
+      valid = (kind == "tip" || kind == "root") && !slot;
+      slot = true;
+    }
+    if (valid) {
+      relief.reliefs = kinds;
+    } else {
+      r.problem(e->line, "design.relief", scalarText(e->node), "not a list of tip and root", expected);
+    }
+  }
   for (int g = 0; g < 2; ++g) {
     const std::string prefix = std::string("design.bounds.") + std::string(io::kGearNames[g]) + ".";
     auto& o = study.boundOverrides[static_cast<std::size_t>(g)];
     o.startRoll = interval(r, prefix + "start_roll_deg", kRadPerDeg, "deg", true);
     o.amount = interval(r, prefix + "amount", deviationFactor, unit(io::Quantity::Deviation), true);
+    o.rootStartRoll = interval(r, prefix + "root_start_roll_deg", kRadPerDeg, "deg", true);
+    o.rootAmount = interval(r, prefix + "root_amount", deviationFactor, unit(io::Quantity::Deviation), true);
+    for (const char* leaf : {"root_start_roll_deg", "root_amount"}) {
+      if (r.find(prefix + leaf) && !relief.reliefs.root) {
+        r.problem(r.line(prefix + leaf), prefix + leaf, r.text(prefix + leaf).value_or("(bounds)"),
+                  "bounds a root relief the study does not design", "design.relief: [tip, root] or no such key");
+      }
+    }
   }
 
   study.boundsWhere = r.where(r.line("design.bounds") ? r.line("design.bounds") : r.line("design.variables"));

@@ -60,6 +60,10 @@ class Reader {
   // Parses the text; walks every section, recording each known key with its line.
   bool read(const std::string& text) {
     YAML::Node root;
+    if (const io::YamlDepth d = io::yamlDepth(text); d.depth > io::kMaxYamlDepth) {
+      problems_.add(d.line, io::yamlDepthText(d));
+      return false;
+    }
     try {
       root = YAML::Load(text);
     } catch (const YAML::Exception& error) {

@@ -10,14 +10,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(GEAROPT_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 set(GEAROPT_FUZZ_IO_SOURCES
-    chart_csv_reader chart_mod_reader csv_records digitised_profile fitted_covariance legacy_reader model_loader model_messages
-    model_tree numbers overrides plausibility problem_list profile_chart schema speed_range system_builder units yaml_reader)
+    chart_csv_reader chart_mod_reader csv_records digitised_profile fitted_covariance input_files legacy_reader model_loader
+    model_messages model_tree numbers overrides plausibility problem_list profile_chart schema speed_range system_builder
+    unit_conversion units yaml_reader)
 list(TRANSFORM GEAROPT_FUZZ_IO_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/io/)
 list(TRANSFORM GEAROPT_FUZZ_IO_SOURCES APPEND .cpp)
 # The validator checks a fitted modification's covariance against its shape's parameter names,
-# and a lead modification's largest deviation (a profile modification superposed) against the face width.
-list(APPEND GEAROPT_FUZZ_IO_SOURCES ${PROJECT_SOURCE_DIR}/models/fitted_profile.cpp
-     ${PROJECT_SOURCE_DIR}/models/lead_modification.cpp ${PROJECT_SOURCE_DIR}/models/modification.cpp)
+# a lead modification's largest deviation (a profile modification superposed) against the face width,
+# a material grade against ISO 6336-5's table, and a bevel pair's Tredgold slices (its equivalent
+# spur fields).
+list(APPEND GEAROPT_FUZZ_IO_SOURCES ${PROJECT_SOURCE_DIR}/models/bevel.cpp ${PROJECT_SOURCE_DIR}/models/fitted_profile.cpp
+     ${PROJECT_SOURCE_DIR}/models/lead_modification.cpp ${PROJECT_SOURCE_DIR}/models/modification.cpp
+     ${PROJECT_SOURCE_DIR}/models/safety_factors.cpp)
 
 # The readers as a library: instrumented for coverage (fuzzer-no-link) and the sanitizers.
 add_library(gearopt_fuzz_io STATIC ${GEAROPT_FUZZ_IO_SOURCES})
@@ -37,8 +41,9 @@ find_package(Pagmo REQUIRED)
 file(GLOB GEAROPT_FUZZ_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.cpp)
 file(GLOB GEAROPT_FUZZ_OPTIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/optim/*.cpp)
 # The models gearopt_fuzz_io already holds.
-list(REMOVE_ITEM GEAROPT_FUZZ_MODEL_SOURCES ${PROJECT_SOURCE_DIR}/models/fitted_profile.cpp
-     ${PROJECT_SOURCE_DIR}/models/lead_modification.cpp ${PROJECT_SOURCE_DIR}/models/modification.cpp)
+list(REMOVE_ITEM GEAROPT_FUZZ_MODEL_SOURCES ${PROJECT_SOURCE_DIR}/models/bevel.cpp
+     ${PROJECT_SOURCE_DIR}/models/fitted_profile.cpp ${PROJECT_SOURCE_DIR}/models/lead_modification.cpp
+     ${PROJECT_SOURCE_DIR}/models/modification.cpp ${PROJECT_SOURCE_DIR}/models/safety_factors.cpp)
 set(GEAROPT_FUZZ_STUDY_SOURCES study_config study_reader search_sections map_section robust_sections map_outputs)
 list(TRANSFORM GEAROPT_FUZZ_STUDY_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/study/)
 list(TRANSFORM GEAROPT_FUZZ_STUDY_SOURCES APPEND .cpp)

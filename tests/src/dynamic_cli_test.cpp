@@ -121,7 +121,8 @@ class DynamicCli : public ::testing::Test {
 
   json dynamicJson(std::vector<std::string> args) {
     args.insert(args.begin(), "dynamic");
-    args.insert(args.end(), {"--json", "-", "--quiet", "--out", "out"});
+    // A folder of its own: a run's folder holds its own set alone (docs/contract.md).
+    args.insert(args.end(), {"--json", "-", "--quiet", "--out", "dynamic-out"});
     const RunResult r = run(args);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     return r.exitCode == 0 ? json::parse(r.out) : json::object();
@@ -467,7 +468,7 @@ TEST_F(DynamicCli, DynamicDefaultsFromTheModel) {
   const json options = dynamicJson({casePath("TEST-1.yaml").string(), "--rpm", "5000", "--torque", "350"});
   EXPECT_EQ(options.at("rpm").get<double>(), 5000.0);
   EXPECT_NEAR(options.at("torque_Nm").get<double>(), 350 * kNewtonMetresPerPoundInch, 1e-12);
-  EXPECT_TRUE(fs::exists(dir / "out" / "mesh_cycle.csv"));
+  EXPECT_TRUE(fs::exists(dir / "dynamic-out" / "mesh_cycle.csv"));
 }
 
 TEST_F(DynamicCli, DefaultOutputFolder) {
@@ -530,7 +531,7 @@ TEST_F(DynamicCli, SweepDefaultsFromTheModel) {
             "rpm,dynamic_factor,max_dynamic_load_lb,max_static_load_lb,contact_loss,back_contact,dte_ptp_in,"
             "mesh_efficiency,converged,periods,dynamic_load_factor,settled,response,orbit_periods,peak_load_p99_lb,"
             "peak_load_spread,contact_loss_fraction,dte_rms_in,refined,warm_start,transient_periods,"
-            "statistics_periods");
+            "statistics_periods,dynamic_mesh_torque_factor");
   EXPECT_EQ(cells(rows[1]).at(0), "4000");
   EXPECT_NEAR(std::stod(cells(rows[2]).at(2)) * kNewtonsPerPound, j.at("max_dynamic_load_N")[1].get<double>(),
               1e-9 * j.at("max_dynamic_load_N")[1].get<double>());

@@ -14,6 +14,7 @@
 #include "src/io/yaml_reader.hpp"
 #include "src/io/yaml_writer.hpp"
 #include "tests/src/system_compare.hpp"
+#include "tests/src/model_problems.hpp"
 #include "tests/src/test_support.hpp"
 
 namespace gearopt {
@@ -22,15 +23,7 @@ namespace {
 using testing::casePath;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::vector<std::string> problemsOf(const std::string& yaml) {
-  try {
-    io::buildGearSystem(io::parseYamlModel(yaml, "bad.yaml"));
-  } catch (const InputError& error) {
-    return error.messages();
-  }
-  ADD_FAILURE() << "the model was accepted";
-  return {};
-}
+using testing::problemsOf;
 
 // HELICAL-1 in short (metric: mm, µm), lines 1-7, then the helix (8) and a comment (9); face
 // keys follow from line 10.
@@ -121,6 +114,19 @@ TEST(HelicalInput, ConvertKeepsEveryFaceKeyInEachUnitSystem) {
     testing::expectNearSystem(reread, original, 1e-12);
     EXPECT_EQ(reread.face.helix.hand, HelixHand::Left);
   }
+}
+
+TEST(HelicalInput, NumberOfSlices) {
+  const GearSystem plain = io::buildGearSystem(io::parseYamlModel(kHelical, "h.yaml"));
+  EXPECT_EQ(plain.face.slices, 48);  // the default, models/helical_static.hpp kDefaultFaceSlices
+  std::string text = kHelical;
+  const std::string from = "mesh: {face_width: 30, backlash: 0.1}";
+  text.replace(text.find(from), from.size(), "mesh: {face_width: 30, backlash: 0.1, slices: 12}");
+  EXPECT_EQ(io::buildGearSystem(io::parseYamlModel(text, "h.yaml")).face.slices, 12);
+  text.replace(text.find("slices: 12"), 10, "slices: 0");
+  const auto problems = problemsOf(text);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].rfind("bad.yaml:5: mesh.slices = 0: out of range", 0), 0u) << problems[0];
 }
 
 TEST(HelicalInput, HelixAngleOfNinetyDegreesIsRefused) {

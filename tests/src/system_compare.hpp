@@ -42,6 +42,7 @@ class SystemComparer {
     real("meshDampingRatio", a.meshDampingRatio, b.meshDampingRatio);
     real("shaftDampingRatio", a.shaftDampingRatio, b.shaftDampingRatio);
     real("lubricantViscosity", a.lubricantViscosity, b.lubricantViscosity);
+    EXPECT_EQ(a.driveModel, b.driveModel);
     real("motorInertia", a.motorInertia, b.motorInertia);
     real("loadInertia", a.loadInertia, b.loadInertia);
     real("inputShaftStiffness", a.inputShaftStiffness, b.inputShaftStiffness);
@@ -88,6 +89,8 @@ class SystemComparer {
     EXPECT_EQ(a.start.kind, b.start.kind) << name;
     real(name + ".start", a.start.value, b.start.value);
     real(name + ".amount", a.amount, b.amount);
+    real(name + ".rootStartRoll", a.rootStartRoll, b.rootStartRoll);
+    real(name + ".rootAmount", a.rootAmount, b.rootAmount);
     ASSERT_EQ(a.points.size(), b.points.size()) << name;
     for (std::size_t i = 0; i < a.points.size(); ++i) {
       real(name + ".points.roll", a.points[i].rollAngle, b.points[i].rollAngle);
