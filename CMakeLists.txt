@@ -199,6 +199,12 @@ if(GEAROPT_BUILD_TESTS)
     GEAROPT_MPI_BUILD="$<IF:$<BOOL:${GEAROPT_MPI}>,1,0>"
     GEAROPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(gearopt_tests gearopt)
+  # The explorer's evaluations built natively, for the WebAssembly-against-native tests of the
+  # slice models (tests/python/test_explorer.py).
+  add_executable(gearopt_explorer_native ${PROJECT_SOURCE_DIR}/tests/explorer/evaluate_native.cpp)
+  target_link_libraries(gearopt_explorer_native PRIVATE gearopt_app)
+  target_compile_options(gearopt_explorer_native PRIVATE ${GEAROPT_WARNINGS})
+  add_dependencies(gearopt_tests gearopt_explorer_native)
   include(GoogleTest)
   # Each test writes its XML report (with the figures RecordProperty records) into build/test-xml/,
   # from which scripts/validation-page.py renders docs/validation.md. Each test has 600 s (the

@@ -24,7 +24,7 @@ export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
 # built or fetched into it.
 sources=(models/*.cpp src/io/model_document.cpp src/io/units.cpp src/io/numbers.cpp src/io/schema.cpp
          src/io/model_messages.cpp src/io/input_error.cpp src/report/text.cpp src/report/display_units.cpp
-         src/explorer/session.cpp src/explorer/wasm/bindings.cpp src/explorer/wasm/sched.cpp)
+         src/report/bevel_report.cpp src/explorer/session.cpp src/explorer/summary.cpp src/explorer/wasm/bindings.cpp src/explorer/wasm/sched.cpp)
 # clang's -Wconversion includes -Wsign-conversion, which GCC's (the native build's) does not.
 flags=(-std=c++20 -O2 -I. -isystem /usr/include/eigen3 -isystem "$out/include" -fwasm-exceptions
        -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Werror -DEIGEN_DONT_PARALLELIZE)

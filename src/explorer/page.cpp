@@ -94,13 +94,29 @@ std::optional<PageRelief> modelRelief(const io::ModelTree& tree, const GearSyste
   return r;
 }
 
+// The lead keys a face's sliders set (explorer::setFaceKey), in the page's order.
+constexpr const char* kLeadKeys[] = {"lead_modification.pinion.crowning",
+                                     "lead_modification.gear.crowning",
+                                     "mesh.misalignment",
+                                     "lead_modification.pinion.end_relief_i.amount",
+                                     "lead_modification.pinion.end_relief_i.length",
+                                     "lead_modification.pinion.end_relief_ii.amount",
+                                     "lead_modification.pinion.end_relief_ii.length"};
+
+bool slicedFace(const GearSystem& system) { return !system.face.spur() && !system.bevel.active(); }
+
 // The model as YAML without its modification section, and each gear's own block of it ("  pinion:
 // ..." lines), for the page to put together the model of the design it shows.
-std::pair<std::string, std::array<std::string, 2>> modelYaml(const io::ModelTree& tree, const std::string& title) {
+std::pair<std::string, std::array<std::string, 2>> modelYaml(const io::ModelTree& tree, const GearSystem& system,
+                                                             const std::string& title) {
   io::ModelTree base = tree.clone();
   base.erase("modification");
-  // The design's torque goes where this stands (the page writes it as io::formatReal does).
+  // The design's torque goes where this stands (the page writes it as io::formatReal does); for
+  // a face, each lead key the sliders set too.
   base.setScalar("operating.torque", "@@TORQUE@@", io::Origin{});
+  if (slicedFace(system)) {
+    for (const char* key : kLeadKeys) base.setScalar(key, std::string("@@") + key + "@@", io::Origin{});
+  }
   const std::string header = "The model " + title + " with the relief set in gearopt's relief explorer";
   std::array<std::string, 2> blocks;
   for (int g = 0; g < 2; ++g) {
@@ -143,7 +159,7 @@ PageRelief rollAngleRelief(UnitSystem units, std::string_view shape, double star
 }
 
 std::string explorerPage(const PageInputs& in, const fs::path& assets) {
-  const auto [baseYaml, ownBlocks] = modelYaml(in.tree, in.title);
+  const auto [baseYaml, ownBlocks] = modelYaml(in.tree, in.system, in.title);
   Json data;
   data["title"] = in.title;
   data["origin"] = in.origin;
@@ -166,6 +182,17 @@ std::string explorerPage(const PageInputs& in, const fs::path& assets) {
     own.push_back(j);
   }
   data["model_relief"] = own;
+  // A face's lead keys with the model's values as written (0 where it gives none), the unit of each.
+  Json lead = Json::array();
+  if (slicedFace(in.system)) {
+    for (const char* key : kLeadKeys) {
+      const io::KeySpec* spec = io::findKey(key);
+      lead.push_back({{"key", key},
+                      {"value", io::parseReal(in.tree.text(key)).value_or(0.0)},
+                      {"unit", std::string(io::unitLabel(spec->quantity, in.system.units))}});
+    }
+  }
+  data["lead"] = lead;
   Json designs = Json::array();
   for (const PageDesign& d : in.designs) {
     designs.push_back({{"title", d.title}, {"relief", {reliefJson(d.relief[0]), reliefJson(d.relief[1])}}});

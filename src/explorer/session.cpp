@@ -1,5 +1,6 @@
 #include "src/explorer/session.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 #include "models/geometry.hpp"
@@ -34,6 +35,30 @@ double keyValue(const std::string& key, double value, UnitSystem units) {
 }
 
 }  // namespace
+
+void setFaceKey(FaceSpec& face, UnitSystem units, const std::string& key, double value) {
+  const double si = keyValue(key, value, units);
+  if (key == "mesh.misalignment") {
+    face.misalignment = si;
+    return;
+  }
+  for (std::size_t g = 0; g < 2; ++g) {
+    const std::string prefix = "lead_modification." + std::string(io::kGearNames[g]) + ".";
+    if (key.rfind(prefix, 0) != 0) continue;
+    LeadModificationSpec& lead = face.lead[g];
+    const std::string leaf = key.substr(prefix.size());
+    if (leaf == "crowning") lead.crowning = si;
+    else if (leaf == "helix_slope") lead.helixSlope = si;
+    else if (leaf == "end_relief_i.amount") lead.endI.amount = si;
+    else if (leaf == "end_relief_i.length") lead.endI.length = si;
+    else if (leaf == "end_relief_ii.amount") lead.endII.amount = si;
+    else if (leaf == "end_relief_ii.length") lead.endII.length = si;
+    else break;
+    return;
+  }
+  throw InputError(key + ": not a lead key the explorer sets (expected mesh.misalignment or "
+                   "lead_modification.pinion|gear.crowning, .helix_slope, .end_relief_i|ii.amount|length)");
+}
 
 ModificationSpec reliefSpec(UnitSystem units, int gear, const std::string& type, const std::string& startKey,
                             double startValue, double amount) {
@@ -85,17 +110,60 @@ std::string modelErrorText(const ModelError& error, UnitSystem units) {
   return text;
 }
 
-Session::Session(GearSystem model)
-    : model_(std::move(model)),
-      design_(model_),
-      geometry_(buildGeometry(model_)),
-      tables_(buildMeshTables(model_, geometry_)) {}
+Session::Session(GearSystem model) : model_(std::move(model)), design_(model_) {
+  if (model_.bevel.active()) {
+    kind_ = MeshKind::Bevel;
+    SliceTableCache cache;
+    bevel_ = buildBevelMesh(model_, cache);
+  } else if (!model_.face.spur()) {
+    kind_ = MeshKind::Face;
+    face_ = buildHelicalFace(model_, faceSliceCount(model_));
+  } else {
+    geometry_ = buildGeometry(model_);
+    tables_ = buildMeshTables(model_, *geometry_);
+  }
+}
+
+const MeshTables& Session::tables() const {
+  if (!tables_) throw std::logic_error("Session::tables: a sliced model has no single mesh");
+  return *tables_;
+}
+
+const MeshGeometry& Session::referenceGeometry() const {
+  switch (kind_) {
+    case MeshKind::Face: return face_->transverse;
+    case MeshKind::Bevel: return bevel_->mesh.slices.front()->geometry;
+    case MeshKind::Spur: break;
+  }
+  return tables_->geometry;
+}
+
+const HelicalFace& Session::face() const {
+  if (!face_) throw std::logic_error("Session::face: not a helical face");
+  return *face_;
+}
+
+const BevelMesh& Session::bevel() const {
+  if (!bevel_) throw std::logic_error("Session::bevel: not a bevel model");
+  return *bevel_;
+}
 
 void Session::designChanged() {
   modification_.reset();
   static_.reset();
+  faceStatic_.reset();
+  bevelStatic_.reset();
   mesh_.reset();
   drive_.reset();
+}
+
+void Session::setFace(const FaceSpec& face) {
+  if (kind_ != MeshKind::Face) throw InputError("lead modifications and misalignment: not a model of thin face slices");
+  // The slices' layout and tables stay: only the lead and misalignment are the design's.
+  design_.face.lead = face.lead;
+  if (face.misalignment != design_.face.misalignment) faceUnmodified_.reset();  // it keeps the design's
+  design_.face.misalignment = face.misalignment;
+  designChanged();
 }
 
 void Session::setModification(int gear, const ModificationSpec& spec) {
@@ -105,6 +173,8 @@ void Session::setModification(int gear, const ModificationSpec& spec) {
 
 void Session::resetModification() {
   design_.modification = model_.modification;
+  design_.face = model_.face;
+  faceUnmodified_.reset();
   designChanged();
 }
 
@@ -113,26 +183,97 @@ void Session::setTorque(double torque) {
     throw ModelError("operating.torque", "torque {0} is not positive", {torqueValue(torque)},
                      {{{"operating.torque"}, "a torque > 0", {}}});
   }
-  checkLoadPlausible(tables_, torque, "operating.torque");
+  // Each slice as the slices' own tables check their share of the model's torque.
+  switch (kind_) {
+    case MeshKind::Spur: checkLoadPlausible(*tables_, torque, "operating.torque"); break;
+    case MeshKind::Face:
+      checkLoadPlausible(*face_->mesh.slices.front(), torque / static_cast<double>(face_->layout.size()),
+                         "operating.torque");
+      break;
+    case MeshKind::Bevel:
+      for (std::size_t j = 0; j < bevel_->sliceSystems.size(); ++j) {
+        checkLoadPlausible(*bevel_->mesh.slices[j], bevel_->sliceSystems[j].torque * (torque / model_.torque),
+                           "operating.torque");
+      }
+      break;
+  }
   if (torque == design_.torque) return;
   design_.torque = torque;
   unmodified_.reset();
+  faceUnmodified_.reset();
+  bevelUnmodified_.reset();
   designChanged();
 }
 
 const Modification& Session::modification() {
-  if (!modification_) modification_ = resolveModification(design_, tables_, design_.torque);
+  if (!modification_) {
+    switch (kind_) {
+      case MeshKind::Spur: modification_ = resolveModification(design_, *tables_, design_.torque); break;
+      case MeshKind::Face: modification_ = faceProfile(design_, design_.torque); break;
+      case MeshKind::Bevel: modification_ = bevelProfiles(design_, design_.torque).front(); break;
+    }
+  }
   return *modification_;
 }
 
 const StaticResult& Session::evaluateStatic() {
-  if (!static_) static_ = solveStatic(tables_, modification(), design_.torque);
+  if (!static_) static_ = solveStatic(tables(), modification(), design_.torque);
   return *static_;
 }
 
 const StaticResult& Session::unmodifiedStatic() {
-  if (!unmodified_) unmodified_ = solveStatic(tables_, Modification{}, design_.torque);
+  if (!unmodified_) unmodified_ = solveStatic(tables(), Modification{}, design_.torque);
   return *unmodified_;
+}
+
+Modification Session::faceProfile(const GearSystem& design, double torque) const {
+  // As resolveModelProfile: on a slice's tables at the slice's share T/N, the slice model (the
+  // transverse section) holding the design's profile specs.
+  GearSystem slice = face().sliceModel;
+  slice.modification = design.modification;
+  return resolveModification(slice, *face_->mesh.slices.front(), torque / static_cast<double>(face_->layout.size()));
+}
+
+std::vector<Modification> Session::bevelProfiles(const GearSystem& design, double torque) const {
+  // As bevelModifications, each slice at its share of the virtual torque for `torque`.
+  std::vector<Modification> mods;
+  for (std::size_t j = 0; j < bevel().sliceSystems.size(); ++j) {
+    GearSystem s = bevel_->sliceSystems[j];
+    s.modification = design.modification;
+    if (torque != model_.torque) s.torque *= torque / model_.torque;
+    mods.push_back(resolveModification(s, *bevel_->mesh.slices[j], s.torque));
+  }
+  return mods;
+}
+
+const HelicalStaticResult& Session::evaluateFace() {
+  if (!faceStatic_) {
+    faceStatic_ = solveHelicalStatic(face(), helicalFaceDesign(design_, *face_, faceProfile(design_, design_.torque)),
+                                     design_.torque);
+  }
+  return *faceStatic_;
+}
+
+const HelicalStaticResult& Session::unmodifiedFace() {
+  if (!faceUnmodified_) {
+    GearSystem plain = design_;
+    plain.face.lead = {};
+    faceUnmodified_ = solveHelicalStatic(face(), helicalFaceDesign(plain, *face_, Modification{}), design_.torque);
+  }
+  return *faceUnmodified_;
+}
+
+const BevelStaticResult& Session::evaluateBevel() {
+  if (!bevelStatic_) bevelStatic_ = solveBevelStatic(bevel(), bevelProfiles(design_, design_.torque), design_.torque);
+  return *bevelStatic_;
+}
+
+const BevelStaticResult& Session::unmodifiedBevel() {
+  if (!bevelUnmodified_) {
+    bevelUnmodified_ =
+        solveBevelStatic(bevel(), std::vector<Modification>(bevel_->sliceSystems.size()), design_.torque);
+  }
+  return *bevelUnmodified_;
 }
 
 std::vector<double> Session::harris(const std::vector<double>& torques) {
@@ -140,18 +281,36 @@ std::vector<double> Session::harris(const std::vector<double>& torques) {
   ptp.reserve(torques.size());
   for (const double torque : torques) {
     // Conventional relief depends on the torque; the others resolve the same at any torque.
-    const Modification mod = resolveModification(design_, tables_, torque);
-    ptp.push_back(staticTransmissionErrorPtp(tables_, mod, torque, scratch_));
+    switch (kind_) {
+      case MeshKind::Spur: {
+        const Modification mod = resolveModification(design_, *tables_, torque);
+        ptp.push_back(staticTransmissionErrorPtp(*tables_, mod, torque, scratch_));
+        break;
+      }
+      case MeshKind::Face: {
+        const HelicalFaceDesign d = helicalFaceDesign(design_, *face_, faceProfile(design_, torque));
+        ptp.push_back(helicalTransmissionErrorPtp(*face_, d, torque, scratch_));
+        break;
+      }
+      case MeshKind::Bevel: {
+        const std::vector<Modification> mods = bevelProfiles(design_, torque);
+        std::vector<SliceDesign> designs;
+        for (const Modification& m : mods) designs.push_back({&m, {}});
+        ptp.push_back(bevelTransmissionErrorPtp(*bevel_, designs, torque, scratch_));
+        break;
+      }
+    }
   }
   return ptp;
 }
 
 std::vector<DynamicResult> Session::survey(const std::vector<double>& rpms) {
+  if (kind_ != MeshKind::Spur) throw InputError("the explorer's dynamic survey is for spur models only (not yet sliced)");
   if (!mesh_) {
     // As buildDynamicWorkspace: the design's and the unmodified static solutions at the torque.
     const StaticResult& modified = evaluateStatic();
-    mesh_ = buildDynamicMesh(tables_, modified, unmodifiedStatic());
-    drive_ = buildDriveTrain(design_, geometry_, modified.meanMeshStiffness, design_.torque);
+    mesh_ = buildDynamicMesh(*tables_, modified, unmodifiedStatic());
+    drive_ = buildDriveTrain(design_, *geometry_, modified.meanMeshStiffness, design_.torque);
   }
   DynamicOptions options;
   options.spectra = false;

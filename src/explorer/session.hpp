@@ -8,17 +8,23 @@
 // as a model document (src/io/model_document.hpp), the values of the sliders in the model's units
 // through the one schema and unit table the model readers use.
 //
-// Slices: a spur pair is one slice. Helical and bevel models (per-slice geometry, lead crowning
-// and misalignment) are to be added as further evaluations of this session, behind the same
-// design-then-evaluate calls (docs/explore.md, "Slices").
+// Slices (docs/explore.md, "Bevel and helical models"): a spur pair is one mesh. A model whose
+// face is not plain spur (a helix, lead modifications, misalignment, a topography) is solved as
+// the thin slices of models/helical_static.hpp, a bevel model as its Tredgold slices
+// (models/bevel_mesh.hpp); the slices' tables are built once, and each evaluation resolves the
+// design's profile modification on them and solves the sliced static problem, exactly as those
+// models' own solutions do (tests/src/explorer_session_test.cpp). The lead of the design
+// (crowning, end relief, helix slope, misalignment) is set key by key (setFaceKey).
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "models/bevel_mesh.hpp"
 #include "models/dynamic_analysis.hpp"
 #include "models/gear_system.hpp"
+#include "models/helical_static.hpp"
 #include "models/static_analysis.hpp"
 
 namespace gearopt::explorer {
@@ -38,25 +44,45 @@ ModificationSpec reliefSpec(UnitSystem units, int gear, const std::string& type,
 std::string reliefYaml(UnitSystem units, int gear, const std::string& type, const std::string& startKey,
                        double startValue, double amount);
 
+// The lead keys of a face the explorer sets (the model's keys: lead_modification.GEAR.crowning,
+// .end_relief_i.amount, .end_relief_i.length, .end_relief_ii.amount, .end_relief_ii.length,
+// .helix_slope, mesh.misalignment), `value` in the model's units, checked against the schema and
+// converted as the model readers do; into `face`. Throws InputError naming the key.
+void setFaceKey(FaceSpec& face, UnitSystem units, const std::string& key, double value);
+
 // A ModelError's text in the model's units, with its first remedy: what the page shows when a
 // design cannot be evaluated (a relief starting off the flank, an implausible torque).
 std::string modelErrorText(const ModelError& error, UnitSystem units);
 
+// What the session solves: one spur mesh, a face of thin slices, a bevel pair's Tredgold slices.
+enum class MeshKind { Spur, Face, Bevel };
+
 class Session {
  public:
-  // Builds the geometry and the mesh tables (ModelError as `gearopt static` would raise).
+  // Builds the geometry and the mesh tables, or the slices' (ModelError as the static solution
+  // would raise).
   explicit Session(GearSystem model);
 
+  MeshKind kind() const { return kind_; }
   const GearSystem& model() const { return model_; }
-  // The model with the current modifications and torque.
+  // The model with the current modifications, lead and torque.
   const GearSystem& design() const { return design_; }
-  const MeshTables& tables() const { return tables_; }
+  // The spur mesh's tables (kind Spur only; std::logic_error otherwise).
+  const MeshTables& tables() const;
+  // The geometry the relief sliders refer to: the spur mesh's, the face's transverse section
+  // (every slice's), the bevel's heel slice.
+  const MeshGeometry& referenceGeometry() const;
+  // Kind Face: the slices; kind Bevel: the Tredgold slices.
+  const HelicalFace& face() const;
+  const BevelMesh& bevel() const;
 
   // Sets gear `gear`'s modification (0 pinion, 1 gear); resolving it against the flank happens
   // at the next evaluation, which throws ModelError if it cannot.
   void setModification(int gear, const ModificationSpec& spec);
-  // Both gears back to the model's modifications.
+  // Both gears back to the model's modifications (and the face to the model's lead).
   void resetModification();
+  // Kind Face: the face's lead modifications and misalignment (the design's face block).
+  void setFace(const FaceSpec& face);
   // N·m on the pinion, > 0; a load that bends a tooth past a tenth of the module is refused
   // (ModelError on operating.torque, as for the model's own torque).
   void setTorque(double torque);
@@ -69,24 +95,46 @@ class Session {
   // The unmodified gears at the current torque.
   const StaticResult& unmodifiedStatic();
 
-  // The PTP STE of the current design at each torque (N·m), m: the Harris map.
+  // Kind Face: the static solution of the current design (profile and lead) at the current
+  // torque, as solveHelicalStatic; and of the gears without profile or lead modification at the
+  // design's misalignment.
+  const HelicalStaticResult& evaluateFace();
+  const HelicalStaticResult& unmodifiedFace();
+  // Kind Bevel: the static solution of the current design at the current torque, as
+  // solveBevelStatic with each slice's modification resolved on its own tables; and unmodified.
+  const BevelStaticResult& evaluateBevel();
+  const BevelStaticResult& unmodifiedBevel();
+
+  // The PTP STE of the current design at each torque (N·m), m: the Harris map (for slices, the
+  // linear STE at the reference radius, as their static solutions give it).
   std::vector<double> harris(const std::vector<double>& torques);
 
   // The steady state of the current design at each speed (rpm, ascending), solved as
   // sweepDynamic does on one thread: chunks of kSurveyChunk speeds, the first of each from the
   // static state, the others from their predecessor's orbit; no spectra. A speed list cut at chunk
   // boundaries gives the same results piece by piece as whole.
+  // Kind Spur only (the explorer has no sliced dynamics yet): InputError otherwise.
   std::vector<DynamicResult> survey(const std::vector<double>& rpms);
 
  private:
   void designChanged();
+  // The design's profile modification on the face's slices / on each bevel slice, at `torque`.
+  Modification faceProfile(const GearSystem& design, double torque) const;
+  std::vector<Modification> bevelProfiles(const GearSystem& design, double torque) const;
+  MeshKind kind_ = MeshKind::Spur;
   GearSystem model_;
   GearSystem design_;
-  MeshGeometry geometry_;
-  MeshTables tables_;
+  std::optional<MeshGeometry> geometry_;
+  std::optional<MeshTables> tables_;
+  std::optional<HelicalFace> face_;
+  std::optional<BevelMesh> bevel_;
   std::optional<Modification> modification_;
   std::optional<StaticResult> static_;
   std::optional<StaticResult> unmodified_;
+  std::optional<HelicalStaticResult> faceStatic_;
+  std::optional<HelicalStaticResult> faceUnmodified_;
+  std::optional<BevelStaticResult> bevelStatic_;
+  std::optional<BevelStaticResult> bevelUnmodified_;
   std::optional<DynamicMesh> mesh_;
   std::optional<DriveTrain> drive_;
   StaticScratch scratch_;

@@ -1,10 +1,12 @@
 // Runs the explorer's WebAssembly evaluator under Node on a model document and prints what it
-// computes, as JSON, for tests/python/test_explorer.py to compare with the native command line.
+// computes, as JSON, for tests/python/test_explorer.py to compare with the native command line
+// (spur models) or with the same calls built natively (tests/explorer/evaluate_native.cpp: slices).
 //
 //   node tests/explorer/evaluate.js ASSETS_DIR REQUEST.json
 //
 // REQUEST: {"document": "<model document path>", "cases": [{"relief": [[type, start_key, start,
-// amount] | null, ...2], "torque": model units | null, "harris": [torques] | null,
+// amount] | null, ...2], "face": {lead key: value in model units} (a face's lead sliders,
+// optional), "torque": model units | null, "harris": [torques] | null,
 // "survey": [rpm, ...] | null}, ...], "repeat": N (optional: time N static evaluations and redraws,
 // the first case's pinion relief varied)}
 'use strict';
@@ -25,13 +27,11 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
       const r = c.relief ? c.relief[g] : null;
       check(r === null ? ex.useModelRelief(g) : ex.setRelief(g, r[0], r[1], r[2], r[3]));
     }
+    if (c.face) for (const [key, value] of Object.entries(c.face)) check(ex.setFaceKey(key, value));
     if (c.torque !== null && c.torque !== undefined) check(ex.setTorque(c.torque));
     check(ex.evaluateStatic());
     const result = JSON.parse(ex.staticSummary());
-    result.ste_m = Array.from(ex.ste());
-    result.pair_load_N = Array.from(ex.pairLoad());
-    result.pinion_fillet_stress_Pa = Array.from(ex.pinionStress());
-    result.gear_fillet_stress_Pa = Array.from(ex.gearStress());
+    for (const name of JSON.parse(ex.arrayNames())) result[name] = Array.from(ex.array(name));
     if (c.harris) {
       check(ex.harris(c.harris));
       result.harris_ste_ptp_m = Array.from(ex.harrisPtp());

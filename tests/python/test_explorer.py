@@ -167,3 +167,73 @@ def test_relief_yaml_reads_back_to_the_same_numbers(tmp_path):
     native = native_json("static", model)
     assert native["ste_ptp_m"] == result["ste_ptp_m"] or assert_close(result["ste_ptp_m"], native["ste_ptp_m"], "PTP")
     assert_close(result["ste_m"], native["ste_m"], "STE of the written design")
+
+
+# The slice models (issue 25 item 4): `gearopt static` does not solve them yet (the command layer
+# wires them with issue 21), so the native side is the same session calls built by g++
+# (tests/explorer/evaluate_native.cpp), which tests/src/explorer_slices_test.cpp checks against the
+# models' own static solutions (models/helical_static.hpp, models/bevel_mesh.hpp) bit for bit.
+NATIVE = pathlib.Path(os.environ.get("GEAROPT_EXPLORER_NATIVE", ROOT / "build" / "gearopt_explorer_native"))
+
+
+def native_session(tmp_path, request):
+    path = tmp_path / "native-request.json"
+    path.write_text(json.dumps(request))
+    r = subprocess.run([str(NATIVE), str(path)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+SLICED = [
+    ("HELICAL-1.yaml", None, None, None),
+    # A tip relief, a crowned pinion, misalignment (µm; the metric model's units) and another torque.
+    ("HELICAL-1.yaml", [["linear", "start_roll_deg", 27.0, 12.0], None],
+     {"lead_modification.pinion.crowning": 8.0, "mesh.misalignment": 15.0,
+      "lead_modification.pinion.end_relief_ii.amount": 5.0, "lead_modification.pinion.end_relief_ii.length": 4.0},
+     150.0),
+    ("BEVEL-32-32.yaml", None, None, None),
+    ("BEVEL-32-32.yaml", [["linear", "start_percent", 40.0, 2e-5], ["parabolic1", "start_roll_deg", 24.0, 1.5e-5]],
+     None, 250.0),
+]
+
+
+@pytest.mark.parametrize("model,relief,face,torque", SLICED)
+def test_wasm_slices_match_the_native_session(tmp_path, model, relief, face, torque):
+    require_explorer()
+    case = {"relief": relief, "torque": torque, "harris": [100.0, 200.0, 300.0]}
+    if face:
+        case["face"] = face
+    result = wasm(tmp_path, GEARS / model, [case])["cases"][0]
+    native = native_session(tmp_path, {"document": str(tmp_path / "model.json"), "cases": [case]})["cases"][0]
+    assert result["kind"] == native["kind"] == ("face" if model.startswith("HELICAL") else "bevel")
+    numbers = ["ste_ptp_m", "angular_ste_ptp_rad", "mean_mesh_stiffness_N_per_m", "reference_load_N",
+               "max_fillet_stress_Pa", "unmodified_ste_ptp_m", "contact_ratio", "harris_ste_ptp_m"]
+    arrays = ["ste_m", "unmodified_ste_m", "mesh_stiffness_N_per_m", "pinion_fillet_stress_Pa", "gear_fillet_stress_Pa"]
+    if result["kind"] == "face":
+        numbers += ["face_load_factor", "face_load_factor_position_m", "instantaneous_load_factor",
+                    "mean_line_load_N_per_m", "peak_line_load_N_per_m", "unmodified_face_load_factor"]
+        arrays += ["cycle_line_load_N_per_m", "line_load_N_per_m", "face_position_m"]
+    else:
+        arrays += ["slice_load_share", "slice_ste_m"]
+        for key in ("ste_ptp_m", "load_share", "mean_mesh_stiffness_N_per_m", "max_line_load_N_per_m"):
+            assert_close([s[key] for s in result["slices"]], [s[key] for s in native["slices"]], f"{model} slices {key}")
+        assert [s["ste_ptp_text"] for s in result["slices"]] == [s["ste_ptp_text"] for s in native["slices"]]
+    # The PTP STE is a difference of two STE values: its rounding is the STE curve's. HELICAL-1's
+    # aligned face has a PTP of 0.31 µm on a mean approach of 7 µm, so the STE's 1.6e-13 becomes
+    # 1.2e-12 of the PTP; it is measured against the STE curve's magnitude.
+    ste_scale = max(abs(v) for v in native["ste_m"])
+    for key, scale in (("ste_ptp_m", ste_scale), ("unmodified_ste_ptp_m", ste_scale), ("harris_ste_ptp_m", ste_scale),
+                       ("angular_ste_ptp_rad", ste_scale / native["reference_radius_m"])):
+        numbers.remove(key)
+        worst = max(abs(a - b) for a, b in zip(np.ravel(result[key]), np.ravel(native[key]))) / scale
+        assert worst <= REL, f"{model} {key}: WASM and native differ by {worst:.3g} of the STE"
+    for key in numbers + arrays:
+        # Each slice's line load at each position (48 slices x 121 positions of HELICAL-1) differs by
+        # up to 2.6e-12 of its peak between the builds while their sum over the face (the STE,
+        # K_Hβ, the cycle means: 1e-13 and below) agrees as the rest: the split between slices at a
+        # position is the most sensitive output of the sliced solve (cause not pinned down).
+        rel = 1e-11 if key == "line_load_N_per_m" else REL
+        assert_close(result[key], native[key], f"{model} {key}", rel=rel)
+    # The page prints what the native build prints, digit for digit.
+    for key in ("ste_ptp_text", "contact_ratio_text", "face_load_factor_text", "max_fillet_stress_text"):
+        assert result.get(key) == native.get(key), key

@@ -271,3 +271,117 @@ def test_the_report_writes_the_page_with_its_designs(browser, tmp_path):
     open_page(browser, tmp_path / "from-study" / "explore.html")
     assert "4 designs of its results" in browser.evaluate("document.getElementById('origin').textContent")
     assert browser.console_errors() == []
+
+
+def charts_clip(browser):
+    """A screenshot of the page from its numbers to the end of its charts (beyond the window)."""
+    top, bottom, width = browser.evaluate(
+        "(() => { window.scrollTo(0, 0); const n = document.getElementById('numbers').getBoundingClientRect(); "
+        "const c = document.getElementById('charts').getBoundingClientRect(); "
+        "return [n.top + window.scrollY, c.bottom + window.scrollY, document.documentElement.clientWidth]; })()")
+    return {"format": "png", "captureBeyondViewport": True,
+            "clip": {"x": 0, "y": top, "width": width, "height": bottom - top, "scale": 1}}
+
+
+def native_case(tmp_path, request):
+    from test_explorer import native_session
+
+    return native_session(tmp_path, request)["cases"][0]
+
+
+def test_a_helical_face_lead_sliders_redraw_k_hbeta_and_the_download_reads_back(browser, tmp_path):
+    """Issue 25 item 4: the misalignment and crowning sliders of HELICAL-1 move K_Hβ to the native value."""
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    gearopt("explore", GEARS / "HELICAL-1.yaml", "--out", tmp_path, "--quiet")
+    downloads = tmp_path / "downloads"
+    downloads.mkdir()
+    browser.call("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(downloads)})
+    open_page(browser, tmp_path / "explore.html")
+    assert browser.evaluate("window.gearoptExplorer.kind") == "face"
+    document = tmp_path / "model.json"
+    gearopt("convert", GEARS / "HELICAL-1.yaml", "--quiet", "--json", document)
+    # The model as loaded: the page's PTP STE and K_Hβ are the native session's, to the printed digits.
+    aligned = native_case(tmp_path, {"document": str(document), "cases": [{"relief": None, "torque": None}]})
+    assert browser.evaluate("document.getElementById('ptp-ste').textContent") == aligned["ste_ptp_text"]
+    assert browser.evaluate("document.getElementById('face-load-factor').textContent") == aligned["face_load_factor_text"]
+
+    # Misalignment at 80 % of its slider (the positive side: load gathers at end I), then a pinion
+    # crowning at 30 %; each a click on the track.
+    values = {}
+    for key, at in (("mesh.misalignment", 0.8), ("lead_modification.pinion.crowning", 0.3)):
+        element = key.replace(".", "-").replace("_", "-")
+        before = browser.evaluate("document.getElementById('face-load-factor').textContent")
+        left, top, width, height = browser.centre(element + "-slider")
+        browser.click(left + at * width, top + height / 2)
+        browser.wait_for(f"document.getElementById('face-load-factor').textContent !== {json.dumps(before)}",
+                         f"K_Hβ to change with {key}", 30)
+        values[key] = float(browser.evaluate(f"document.getElementById('{element}-number').value"))
+    assert values["mesh.misalignment"] > 0 and values["lead_modification.pinion.crowning"] > 0, values
+    shown = browser.evaluate("document.getElementById('face-load-factor').textContent")
+    native = native_case(tmp_path, {"document": str(document), "cases": [{"relief": None, "torque": None, "face": values}]})
+    assert shown == native["face_load_factor_text"]
+    assert browser.evaluate("document.getElementById('ptp-ste').textContent") == native["ste_ptp_text"]
+    page = browser.evaluate("window.gearoptExplorer.lastStatic")
+    assert abs(page["face_load_factor"] - native["face_load_factor"]) <= 1e-12 * native["face_load_factor"]
+    assert float(shown) > float(aligned["face_load_factor_text"])  # misalignment loads one end
+
+    # The design as a model file: the model reader and the helical static solution give the page's numbers.
+    left, top, width, height = browser.centre("download")
+    browser.click(left + width / 2, top + height / 2)
+    for _ in deadline_loop("the downloaded design", 30):
+        files = [f for f in downloads.iterdir() if f.suffix == ".yaml"]
+        if files:
+            break
+    design = files[0]
+    text = design.read_text()
+    readback = native_case(tmp_path, {"model": str(design), "cases": [{"relief": None, "torque": None}]})
+    assert readback["face_load_factor"] == page["face_load_factor"] or \
+        abs(readback["face_load_factor"] - page["face_load_factor"]) <= 1e-12 * page["face_load_factor"]
+    assert readback["face_load_factor_text"] == shown
+    assert readback["ste_ptp_text"] == browser.evaluate("document.getElementById('ptp-ste').textContent")
+    shutil.copy(design, RESULTS / design.name)
+    assert "crowning:" in text and "misalignment:" in text
+
+    # Redraw times of the face (48 slices, STE + line loads + a 15-torque Harris map): ten more positions.
+    times = []
+    left, top, width, height = browser.centre("mesh-misalignment-slider")
+    harris = []
+    for i in range(10):
+        count, maps = browser.evaluate("[window.gearoptExplorer.staticCount, window.gearoptExplorer.harrisCount]")
+        browser.click(left + (0.55 + 0.03 * i) * width, top + height / 2)
+        browser.wait_for(f"window.gearoptExplorer.staticCount > {count} && window.gearoptExplorer.harrisCount > {maps}",
+                         "a static redraw and its Harris map", 30)
+        times.append(browser.evaluate("window.gearoptExplorer.staticTiming"))
+        harris.append(browser.evaluate("window.gearoptExplorer.harrisMs"))
+    (RESULTS / "timing-helical.json").write_text(json.dumps({
+        "static_redraw_ms": [t["total"] for t in times], "static_evaluation_ms": [t["evaluation"] for t in times],
+        "static_charts_ms": [t["charts"] for t in times], "harris_map_after_ms": harris,
+        "user_agent": browser.evaluate("navigator.userAgent")}, indent=1) + "\n")
+    shot = browser.call("Page.captureScreenshot", charts_clip(browser))
+    png = RESULTS / "explore-helical.png"
+    png.write_bytes(base64.b64decode(shot["data"]))
+    not_blank(png, "explore.html of HELICAL-1")
+    assert browser.evaluate("window.gearoptExplorer.errors") == []
+    assert browser.console_errors() == []
+
+
+def test_a_bevel_page_shows_its_slices(browser, tmp_path):
+    gearopt("explore", GEARS / "BEVEL-32-32.yaml", "--out", tmp_path, "--quiet")
+    open_page(browser, tmp_path / "explore.html")
+    assert browser.evaluate("window.gearoptExplorer.kind") == "bevel"
+    document = tmp_path / "model.json"
+    gearopt("convert", GEARS / "BEVEL-32-32.yaml", "--quiet", "--json", document)
+    native = native_case(tmp_path, {"document": str(document), "cases": [{"relief": None, "torque": None}]})
+    assert browser.evaluate("document.getElementById('ptp-ste').textContent") == native["ste_ptp_text"]
+    rows = browser.evaluate("Array.from(document.getElementById('slice-table').rows).map(r => "
+                            "Array.from(r.cells).map(c => c.textContent))")
+    assert len(rows) == 1 + 3  # a header and the three Tredgold slices
+    assert [r[5] for r in rows[1:]] == [s["ste_ptp_text"] for s in native["slices"]]
+    assert [r[6] for r in rows[1:]] == [s["load_share_text"] for s in native["slices"]]
+    shot = browser.call("Page.captureScreenshot", charts_clip(browser))
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    png = RESULTS / "explore-bevel.png"
+    png.write_bytes(base64.b64decode(shot["data"]))
+    not_blank(png, "explore.html of BEVEL-32-32")
+    assert browser.evaluate("window.gearoptExplorer.errors") == []
+    assert browser.console_errors() == []

@@ -17,11 +17,11 @@
 #include <nlohmann/json.hpp>
 
 #include "src/explorer/session.hpp"
+#include "src/explorer/summary.hpp"
 #include "src/io/input_error.hpp"
 #include "src/io/model_document.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/units.hpp"
-#include "src/report/display_units.hpp"
 #include "src/report/text.hpp"
 
 namespace gearopt::explorer {
@@ -39,61 +39,22 @@ val floats(const std::vector<double>& values) {
 
 std::vector<double> numbers(const val& array) { return emscripten::convertJSArrayToNumberVector<double>(array); }
 
-Json unitJson(const report::Unit& u) { return {{"label", std::string(u.label)}, {"per_si", u.perSI}}; }
-
-Json inputUnitJson(io::Quantity q, UnitSystem units) {
-  const io::UnitDef u = io::unitOf(q, units);
-  return {{"label", std::string(u.label)}, {"per_si", 1.0 / u.toSI}};
-}
-
 }  // namespace
 
 class Explorer {
  public:
-  // A model document (gearopt convert --json): builds the geometry and the mesh tables.
+  // A model document (gearopt convert --json): builds the geometry and the mesh tables, or the
+  // slices' of a helical, lead-modified or bevel model.
   std::string load(const std::string& document) {
     return guarded([&] {
       session_ = std::make_unique<Session>(io::readModelDocument(Json::parse(document), "model document"));
     });
   }
 
-  // The units of the page: "input" the model's own (sliders, number fields, the YAML), "summary"
-  // what `gearopt static` prints; each a label and the factor from SI.
-  std::string units() const {
-    if (!session_) return "{}";
-    const UnitSystem u = session_->model().units;
-    const report::UnitSet s = report::summaryUnits(u);
-    Json j;
-    j["system"] = std::string(io::unitSystemName(u));
-    j["input"] = {{"deviation", inputUnitJson(io::Quantity::Deviation, u)},
-                  {"length", inputUnitJson(io::Quantity::Length, u)},
-                  {"torque", inputUnitJson(io::Quantity::Torque, u)}};
-    j["summary"] = {{"deviation", unitJson(s.deviation)}, {"length", unitJson(s.length)},
-                    {"force", unitJson(s.force)},         {"stress", unitJson(s.stress)},
-                    {"torque", unitJson(s.torque)},       {"stiffness", unitJson(s.stiffness)}};
-    return j.dump();
-  }
-
-  // The model's geometry the page needs for its slider ranges: each gear's start of active
-  // profile and tip (roll angle deg, diameter in the model's length unit), contact ratio.
-  std::string geometry() const {
-    if (!session_) return "{}";
-    const MeshGeometry& g = session_->tables().geometry;
-    const double perLength = 1.0 / io::siFactor(io::Quantity::Length, session_->model().units);
-    const auto tooth = [&](const ToothGeometry& t) {
-      return Json{{"sap_roll_deg", t.sapRoll * kDegPerRad},
-                  {"tip_roll_deg", t.tipRoll * kDegPerRad},
-                  {"first_transition_roll_deg", t.firstTransitionRoll * kDegPerRad},
-                  // On the involute r = r_b √(1 + ε²).
-                  {"sap_diameter", 2.0 * t.baseRadius * std::hypot(1.0, t.sapRoll) * perLength},
-                  {"outside_diameter", 2.0 * t.outsideRadius * perLength},
-                  // The path of contact on this flank, the longest L_Ca.
-                  {"path_length", t.baseRadius * (t.tipRoll - t.sapRoll) * perLength}};
-    };
-    return Json{{"pinion", tooth(g.pinion)}, {"gear", tooth(g.gear)}, {"contact_ratio", g.contactRatio},
-                {"pinion_teeth", g.pinion.teeth}}
-        .dump();
-  }
+  // See src/explorer/summary.hpp.
+  std::string units() const { return session_ ? unitsJson(*session_).dump() : "{}"; }
+  std::string geometry() const { return session_ ? geometryJson(*session_).dump() : "{}"; }
+  std::string kind() const { return session_ ? kindName(session_->kind()) : ""; }
 
   std::string setRelief(int gear, const std::string& type, const std::string& startKey, double start, double amount) {
     return guarded([&] {
@@ -110,6 +71,15 @@ class Explorer {
   std::string setTorque(double torque) {
     return guarded([&] { session().setTorque(torque * io::siFactor(io::Quantity::Torque, session().model().units)); });
   }
+  // A lead key of the face (setFaceKey: crowning, end relief, helix slope, mesh.misalignment),
+  // in the model's units; the model's lead for the other keys.
+  std::string setFaceKey(const std::string& key, double value) {
+    return guarded([&] {
+      FaceSpec face = session().design().face;
+      explorer::setFaceKey(face, session().model().units, key, value);
+      session().setFace(face);
+    });
+  }
   std::string reliefYaml(int gear, const std::string& type, const std::string& startKey, double start,
                          double amount) {
     try {
@@ -122,45 +92,27 @@ class Explorer {
   // The static solution of the current design (and of the unmodified gears) at the current torque.
   std::string evaluateStatic() {
     return guarded([&] {
-      session().evaluateStatic();
-      session().unmodifiedStatic();
+      switch (session().kind()) {
+        case MeshKind::Spur: session().evaluateStatic(); session().unmodifiedStatic(); break;
+        case MeshKind::Face: session().evaluateFace(); session().unmodifiedFace(); break;
+        case MeshKind::Bevel: session().evaluateBevel(); session().unmodifiedBevel(); break;
+      }
     });
   }
   // Its numbers, and their text as `gearopt static` prints them (model's summary units).
-  std::string staticSummary() {
-    const StaticResult& s = session().evaluateStatic();
-    const report::UnitSet u = report::summaryUnits(session().model().units);
-    Json j;
-    j["ste_ptp_m"] = s.stePtp;
-    j["ste_ptp_text"] = report::withUnit(u.deviation.fromSI(s.stePtp), u.deviation.label, 4);
-    j["contact_ratio"] = session().tables().geometry.contactRatio;
-    j["contact_ratio_text"] = report::significant(session().tables().geometry.contactRatio, 4);
-    j["loaded_contact_ratio"] = s.meanLoadedPairs;
-    j["max_fillet_stress_Pa"] = {s.maxFilletStress[0], s.maxFilletStress[1]};
-    j["max_fillet_stress_text"] = {report::withUnit(u.stress.fromSI(s.maxFilletStress[0]), u.stress.label, 5),
-                                   report::withUnit(u.stress.fromSI(s.maxFilletStress[1]), u.stress.label, 5)};
-    j["mean_mesh_stiffness_N_per_m"] = s.meanMeshStiffness;
-    j["critical_fillet_radius_m"] = {session().tables().geometry.pinion.criticalFilletRadius,
-                                     session().tables().geometry.gear.criticalFilletRadius};
-    j["transmitted_load_N"] = s.transmittedLoad;
-    j["torque_Nm"] = s.torque;
-    j["positions"] = s.positions;
-    j["pairs"] = s.pairs;
-    j["converged"] = s.converged;
-    j["unmodified_ste_ptp_m"] = session().unmodifiedStatic().stePtp;
-    return j.dump();
+  std::string staticSummary() { return staticSummaryJson(session()).dump(); }
+  // Its arrays by name (staticArrayNames); arrayNames() lists this model's.
+  std::string arrayNames() const {
+    return session_ ? Json(staticArrayNames(session_->kind())).dump() : "[]";
   }
-  val rollAngleDeg() {
-    std::vector<double> deg = session().evaluateStatic().rollAngle;
-    for (double& d : deg) d *= kDegPerRad;
-    return floats(deg);
-  }
-  val ste() { return floats(session().evaluateStatic().ste); }
-  val unmodifiedSte() { return floats(session().unmodifiedStatic().ste); }
-  val pairLoad() { return floats(session().evaluateStatic().pairLoad); }
-  val pinionStress() { return floats(session().evaluateStatic().pinionStress); }
-  val gearStress() { return floats(session().evaluateStatic().gearStress); }
-  val meshStiffness() { return floats(session().evaluateStatic().meshStiffness); }
+  val array(const std::string& name) { return floats(staticArray(session(), name)); }
+  val rollAngleDeg() { return array("roll_deg"); }
+  val ste() { return array("ste_m"); }
+  val unmodifiedSte() { return array("unmodified_ste_m"); }
+  val pairLoad() { return array("pair_load_N"); }
+  val pinionStress() { return array("pinion_fillet_stress_Pa"); }
+  val gearStress() { return array("gear_fillet_stress_Pa"); }
+  val meshStiffness() { return array("mesh_stiffness_N_per_m"); }
 
   // PTP STE (m) of the current design at each torque (model's units).
   std::string harris(const val& torques) {
@@ -199,8 +151,6 @@ class Explorer {
   static std::string formatReal(double value) { return io::formatReal(value); }
 
  private:
-  static constexpr double kDegPerRad = 57.295779513082320876798;  // 180/π
-
   template <typename F>
   std::string guarded(F&& work) {
     try {
@@ -232,6 +182,10 @@ EMSCRIPTEN_BINDINGS(gearopt_explorer) {
       .function("load", &Explorer::load)
       .function("units", &Explorer::units)
       .function("geometry", &Explorer::geometry)
+      .function("kind", &Explorer::kind)
+      .function("setFaceKey", &Explorer::setFaceKey)
+      .function("arrayNames", &Explorer::arrayNames)
+      .function("array", &Explorer::array)
       .function("setRelief", &Explorer::setRelief)
       .function("useModelRelief", &Explorer::useModelRelief)
       .function("setTorque", &Explorer::setTorque)

@@ -18,6 +18,8 @@
     staticMs: null,
     staticCount: 0,       // static redraws so far
     staticTiming: null,   // the last one's {total, evaluation, charts}, ms
+    harrisMs: null,       // a sliced model's Harris map, drawn after the static redraw
+    harrisCount: 0,
     dynamicMs: null,
   };
   window.gearoptExplorer = state;
@@ -52,7 +54,11 @@
   };
 
   let G = null, ex = null, units = null, geometry = null;  // G: the WebAssembly module
+  // 'spur' (one mesh), 'face' (a helical or lead-modified face as thin slices) or 'bevel' (its
+  // Tredgold slices): what the evaluator solves and so which charts the page draws.
+  let kind = 'spur';
   const gears = [];  // per gear: {shape, startKey, start, amount, model: bool} and its elements
+  const lead = [];   // a face's lead keys: {key, value, control}
 
   function slider(parent, id, label, unit) {
     const wrap = document.createElement('label');
@@ -132,7 +138,7 @@
     for (const s of SHAPES) shape.add(new Option(s, s));
     if (own.type === null) shape.add(new Option('the model\'s own (' + own.model_type + ')', 'model'));
     const key = select(box, GEARS[g] + '-start-key', 'start given as', GEARS[g] + ' relief start given as');
-    const keys = ['start_roll_deg', 'start_diameter'];
+    const keys = geometry.start_keys.slice();
     if (own.type !== null && own.type !== 'none' && !keys.includes(own.start_key)) keys.push(own.start_key);
     for (const k of keys) key.add(new Option(START_LABELS[k], k));
     const start = slider(box, GEARS[g] + '-start', 'start', '');
@@ -151,6 +157,45 @@
     for (const [control, field] of [[start, 'start'], [amount, 'amount']]) {
       bind(control, (v) => { gear.value[field] = v; changed(); }, Number.isFinite);
     }
+  }
+
+  const LEAD_LABELS = {
+    'lead_modification.pinion.crowning': 'pinion crowning C_β',
+    'lead_modification.gear.crowning': 'gear crowning C_β',
+    'mesh.misalignment': 'misalignment f_ma',
+    'lead_modification.pinion.end_relief_i.amount': 'pinion end relief C_I at end I',
+    'lead_modification.pinion.end_relief_i.length': 'its length L_I',
+    'lead_modification.pinion.end_relief_ii.amount': 'pinion end relief C_II at end II',
+    'lead_modification.pinion.end_relief_ii.length': 'its length L_II',
+  };
+
+  // The lead sliders of a face: deviations up to four times the unmodified face's mean elastic
+  // approach (the size of lead corrections that matter), misalignment as much either way, end
+  // relief lengths up to half the face width; a model value beyond that widens the range.
+  function buildLead(approach) {
+    if (!data.lead.length) return;
+    const box = $('lead');
+    box.hidden = false;
+    const h = document.createElement('h2');
+    h.textContent = 'Lead modification and misalignment (face of ' + geometry.slices + ' slices)';
+    box.appendChild(h);
+    const dev = 4 * approach * units.input.deviation.per_si;
+    for (const item of data.lead) {
+      const id = item.key.replace(/[._]/g, '-');
+      const control = slider(box, id, LEAD_LABELS[item.key] || item.key, item.unit);
+      const length = item.key.endsWith('.length');
+      const top = Math.max(length ? geometry.face_width / 2 : dev, 1.5 * Math.abs(item.value));
+      setRange(control, item.key === 'mesh.misalignment' ? -top : 0, top);
+      const entry = {key: item.key, value: item.value, model: item.value, control};
+      lead.push(entry);
+      bind(control, (v) => { entry.value = v; entry.dirty = true; changed(); }, Number.isFinite);
+      showLead(entry);
+    }
+  }
+  function showLead(entry) {
+    entry.control.range.value = entry.value;
+    entry.control.number.value = entry.value;
+    entry.dirty = true;
   }
 
   function modelValue(g) {
@@ -233,7 +278,161 @@
       const error = v.shape === 'model' ? ex.useModelRelief(g) : ex.setRelief(g, v.shape, v.startKey, v.start, v.amount);
       if (error) return error;
     }
+    for (const entry of lead) {
+      if (!entry.dirty) continue;
+      const error = ex.setFaceKey(entry.key, entry.value);
+      if (error) return error;
+      entry.dirty = false;
+    }
     return ex.setTorque(state.torque);
+  }
+
+  // The colours of the line-load map, low to high (viridis' ends and middle).
+  const RAMP = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+  function rampColour(f) {
+    const x = Math.min(Math.max(f, 0), 1) * (RAMP.length - 1), i = Math.min(Math.floor(x), RAMP.length - 2), t = x - i;
+    const c = RAMP[i].map((a, n) => Math.round(a + (RAMP[i + 1][n] - a) * t));
+    return 'rgb(' + c.join(',') + ')';
+  }
+
+  // The line load over roll angle × face position as a uPlot chart whose axes are the roll angle
+  // and the face position, each slice's cell painted in the draw hook.
+  function lineLoadMap(roll, y, width, values, peak, lineUnit) {
+    state.heat = {roll, y, width, values, peak};
+    const id = 'chart-line-load';
+    if (!charts[id]) {
+      const half = geometry.face_width / 2 / units.input.length.per_si * units.summary.length.per_si;
+      const opts = {
+        width: 560, height: 300,
+        scales: {x: {time: false}, y: {auto: false, range: [-half, half]}},
+        axes: [{label: 'pinion roll angle at the face centre, deg'},
+               {label: 'face position y, ' + units.summary.length.label + ' (end I below)', size: 80,
+                values: (u, ticks) => ticks.map(tickText)}],
+        series: [{label: 'roll'}, {label: 'line load', stroke: 'transparent', points: {show: false}}],
+        legend: {show: false},
+        cursor: {drag: {x: false, y: false}},
+        hooks: {draw: [(u) => {
+          const h = state.heat;
+          if (!h) return;
+          const ctx = u.ctx, M = h.roll.length, N = h.y.length;
+          const dr = M > 1 ? h.roll[1] - h.roll[0] : 1;
+          ctx.save();
+          ctx.beginPath();
+          ctx.rect(u.bbox.left, u.bbox.top, u.bbox.width, u.bbox.height);
+          ctx.clip();
+          for (let j = 0; j < N; ++j) {
+            const top = u.valToPos(h.y[j] + h.width / 2, 'y', true), bottom = u.valToPos(h.y[j] - h.width / 2, 'y', true);
+            for (let k = 0; k < M; ++k) {
+              const left = u.valToPos(h.roll[k] - dr / 2, 'x', true), right = u.valToPos(h.roll[k] + dr / 2, 'x', true);
+              ctx.fillStyle = rampColour(h.values[j * M + k] / h.peak);
+              ctx.fillRect(left, top, right - left + 1, bottom - top + 1);
+            }
+          }
+          ctx.restore();
+        }]},
+      };
+      charts[id] = new uPlot(opts, [[roll[0], roll[roll.length - 1]], [null, null]], $(id));
+    } else {
+      charts[id].setData([[roll[0], roll[roll.length - 1]], [null, null]]);
+    }
+    $('caption-line-load').textContent = 'Line load over the face and the mesh cycle (' + y.length + ' slices): colour from ' +
+        'dark violet (0) through green to yellow (' + G.Explorer.significant(peak, 4) + ' ' + lineUnit +
+        ', the peak)';
+  }
+
+  function sliceColumns(name, M, factor) {
+    const flat = ex.array(name), columns = [];
+    for (let j = 0; j * M < flat.length; ++j) columns.push(scaled(flat.subarray(j * M, (j + 1) * M), factor));
+    return columns;
+  }
+
+  // The charts and numbers of a sliced model (kind face or bevel).
+  function drawSliced(summary, roll) {
+    const dev = units.summary.deviation, stress = units.summary.stress, M = summary.positions;
+    const line = summary.line_load_unit, length = units.summary.length;
+    if (kind === 'face') {
+      const y = scaled(ex.array('face_position_m'), length.per_si);
+      const rows = sliceColumns('line_load_N_per_m', M, line.per_si);
+      const N = rows.length;
+      // Five slices from end I to end II.
+      const names = [], columns = [roll];
+      for (const f of [0, 0.25, 0.5, 0.75, 1]) {
+        const j = Math.round(f * (N - 1));
+        const label = 'y = ' + G.Explorer.significant(y[j], 4) + ' ' + length.label;
+        if (names.includes(label)) continue;
+        names.push(label);
+        columns.push(rows[j]);
+      }
+      setSeries('chart-load', 'pinion roll angle at the face centre, deg', 'line load, ' + line.label, names, columns);
+      const cycle = scaled(ex.array('cycle_line_load_N_per_m'), line.per_si);
+      setSeries('chart-face', 'face position y, ' + length.label, 'cycle-mean line load, ' + line.label, ['current'],
+                [y, cycle], true);
+      const flat = [];
+      let peak = 0;
+      for (const r of rows) for (const v of r) { flat.push(v); peak = Math.max(peak, v); }
+      lineLoadMap(roll, y, geometry.face_width / geometry.slices / units.input.length.per_si * length.per_si, flat,
+                  peak > 0 ? peak : 1, line.label);
+      $('face-load-factor').textContent = summary.face_load_factor_text;
+      $('face-load-factor-detail').textContent = 'at y = ' + summary.face_load_factor_position_text +
+          '; unmodified face ' + G.Explorer.significant(summary.unmodified_face_load_factor, 4) +
+          '; peak line load ' + summary.peak_line_load_text;
+    } else {
+      const share = sliceColumns('slice_load_share', M, 1);
+      const names = share.map((_, j) => 'slice ' + (j + 1) + (j === 0 ? ' (heel)' : j === share.length - 1 ? ' (toe)' : ''));
+      setSeries('chart-load', 'virtual pinion roll angle of the heel slice, deg', 'share of the torque', names,
+                [roll].concat(share));
+      const ste = sliceColumns('slice_ste_m', M, dev.per_si);
+      setSeries('chart-face', 'virtual pinion roll angle of the heel slice, deg', 'slice STE, ' + dev.label, names,
+                [roll].concat(ste));
+      const table = $('slice-table');
+      table.textContent = '';
+      const head = table.insertRow();
+      for (const t of ['slice', 'cone distance, ' + length.label, 'module, ' + length.label, 'face width, ' + length.label,
+                       'equivalent teeth', 'PTP STE', 'mean load share']) {
+        const th = document.createElement('th');
+        th.textContent = t;
+        head.appendChild(th);
+      }
+      summary.slices.forEach((x, j) => {
+        const row = table.insertRow();
+        for (const t of [names[j], G.Explorer.significant(x.cone_distance_m * length.per_si, 5),
+                         G.Explorer.significant(x.module_m * length.per_si, 4),
+                         G.Explorer.significant(x.face_width_m * length.per_si, 4),
+                         x.equivalent_teeth + ' / ' + x.gear_equivalent_teeth, x.ste_ptp_text, x.load_share_text]) {
+          row.insertCell().textContent = t;
+        }
+      });
+    }
+    const pinion = scaled(ex.pinionStress(), stress.per_si), gear = scaled(ex.gearStress(), stress.per_si);
+    setSeries('chart-stress', rollLabel(), 'fillet stress, ' + stress.label, ['pinion', 'gear'], [roll, pinion, gear]);
+  }
+
+  function rollLabel() {
+    return kind === 'face' ? 'pinion roll angle at the face centre, deg'
+        : kind === 'bevel' ? 'virtual pinion roll angle of the heel slice, deg' : 'pinion roll angle, deg';
+  }
+
+  function drawHarris(torques) {
+    const dev = units.summary.deviation;
+    const harris = scaled(ex.harrisPtp(), dev.per_si);
+    const hNames = ['current'], hColumns = [torques, harris];
+    if (state.harrisUnmodified) { hNames.push('unmodified'); hColumns.push(state.harrisUnmodified); }
+    if (state.pinned) { hNames.push('pinned: ' + state.pinned.title); hColumns.push(state.pinned.harris); }
+    setSeries('chart-harris', 'torque, ' + units.input.torque.label, 'PTP STE, ' + dev.label, hNames, hColumns, true);
+  }
+
+  // A sliced model's Harris map, after its static redraw; a newer change drops it.
+  function harrisRedraw(generation) {
+    if (generation !== state.generation) return;
+    const t0 = performance.now();
+    const torques = harrisTorques();
+    const error = ex.harris(torques);
+    if (error) { status(error, true); return; }
+    drawHarris(torques);
+    state.harrisMs = performance.now() - t0;
+    state.harrisCount += 1;
+    $('static-detail').textContent = $('static-detail').textContent.replace(/; Harris map.*$/, '') +
+        '; Harris map ' + state.harrisMs.toFixed(2) + ' ms after it';
   }
 
   function staticRedraw() {
@@ -241,7 +440,9 @@
     let error = applyDesign();
     if (!error) error = ex.evaluateStatic();
     const torques = harrisTorques();
-    if (!error) error = ex.harris(torques);
+    // A sliced model's Harris map (15 solves of every slice) follows the redraw (harrisRedraw):
+    // the STE, load sharing and K_Hβ are drawn first.
+    if (!error && kind === 'spur') error = ex.harris(torques);
     if (error) {
       status(error, true);
       return false;
@@ -253,7 +454,10 @@
     const ste = scaled(ex.ste(), dev.per_si), unmodified = scaled(ex.unmodifiedSte(), dev.per_si);
     const steNames = ['current', 'unmodified'], steColumns = [roll, ste, unmodified];
     if (state.pinned) { steNames.push('pinned: ' + state.pinned.title); steColumns.push(state.pinned.ste); }
-    setSeries('chart-ste', 'pinion roll angle, deg', 'STE, ' + dev.label, steNames, steColumns);
+    setSeries('chart-ste', rollLabel(), 'STE, ' + dev.label, steNames, steColumns);
+    if (kind !== 'spur') {
+      drawSliced(summary, roll);
+    } else {
     const loads = ex.pairLoad(), P = summary.pairs, M = summary.positions;
     const loadNames = [], loadColumns = [roll];
     for (let p = 0; p < P; ++p) {
@@ -275,15 +479,12 @@
     }
     setSeries('chart-stress', 'pinion roll angle, deg', 'fillet stress, ' + stress.label, ['pinion', 'gear'],
               [roll, pinion, gear]);
-    const harris = scaled(ex.harrisPtp(), dev.per_si);
-    const hNames = ['current'], hColumns = [torques, harris];
-    if (state.harrisUnmodified) { hNames.push('unmodified'); hColumns.push(state.harrisUnmodified); }
-    if (state.pinned) { hNames.push('pinned: ' + state.pinned.title); hColumns.push(state.pinned.harris); }
-    setSeries('chart-harris', 'torque, ' + units.input.torque.label, 'PTP STE, ' + dev.label, hNames, hColumns, true);
+    }
+    if (kind === 'spur') drawHarris(torques);
     $('ptp-ste').textContent = summary.ste_ptp_text;
     $('ptp-ste-others').textContent = 'unmodified ' + G.Explorer.significant(summary.unmodified_ste_ptp_m * dev.per_si, 4) + ' ' + dev.label;
     $('contact-ratio').textContent = summary.contact_ratio_text;
-    $('loaded-contact-ratio').textContent = 'loaded: ' + G.Explorer.significant(summary.loaded_contact_ratio, 4);
+    $('loaded-contact-ratio').textContent = kind === 'spur' ? 'loaded: ' + G.Explorer.significant(summary.loaded_contact_ratio, 4) : '';
     $('fillet-stress').textContent = summary.max_fillet_stress_text.join(' / ');
     const t2 = performance.now();
     state.lastStatic = summary;
@@ -309,6 +510,11 @@
   // newer change stops it.
   function survey(count, refined) {
     const generation = state.generation;
+    if (kind !== 'spur') {
+      // Sliced dynamics (models/sliced_dynamics.hpp) are not in the explorer yet: said, not faked.
+      $('survey-state').textContent = 'refined: no dynamic survey for a sliced model in the explorer yet';
+      return;
+    }
     const speeds = bandSpeeds(count);
     const results = [];
     const t0 = performance.now();
@@ -358,6 +564,10 @@
   function changed() {
     state.generation += 1;
     if (!staticRedraw()) return;
+    if (kind !== 'spur') {
+      const generation = state.generation;
+      setTimeout(() => harrisRedraw(generation), 0);
+    }
     survey(COARSE, false);
     clearTimeout(state.restTimer);
     // Refined once the controls have rested.
@@ -368,6 +578,7 @@
 
   function designYaml() {
     let text = data.base_yaml.replace('@@TORQUE@@', G.Explorer.formatReal(state.torque));
+    for (const entry of lead) text = text.replace('@@' + entry.key + '@@', G.Explorer.formatReal(entry.value));
     text += 'modification:\n';
     for (let g = 0; g < 2; ++g) {
       const v = gears[g].value;
@@ -394,6 +605,7 @@
       gears[g].value = r === null ? modelValue(g) : {shape: r.type, startKey: r.start_key, start: r.start, amount: r.amount};
       showGear(g);
     }
+    if (index === 0) for (const entry of lead) { entry.value = entry.model; showLead(entry); }
     changed();
   }
 
@@ -403,6 +615,27 @@
   const designs = [{title: 'the model\'s relief', relief: [null, null]}]
       .concat(data.designs.some((d) => d.title === 'unmodified') ? [] : [{title: 'unmodified', relief: [NONE, NONE]}])
       .concat(data.designs);
+
+  function setKindCaptions() {
+    $('figure-face').hidden = false;
+    $('chart-dynamic').parentElement.hidden = true;  // no sliced dynamics in the explorer yet
+    $('static-label').textContent = 'static redraw (STE, load sharing' + (kind === 'face' ? ', line loads, K_Hβ' : ', slices') +
+        '; the 15-torque Harris map after it)';
+    if (kind === 'face') {
+      $('row-face-load-factor').hidden = false;
+      $('figure-line-load').hidden = false;
+      $('caption-ste').textContent = 'Static transmission error of the face (at the transverse pinion base radius) over the mesh cycle';
+      $('caption-load').textContent = 'Load sharing over the face: the line load of five slices from end I to end II';
+      $('caption-face').textContent = 'Load distribution over the face: each slice\'s line load averaged over the mesh cycle (K_Hβ its peak, extrapolated to the face ends, over its mean)';
+      $('caption-stress').textContent = 'Fillet stress over the mesh cycle (largest over the slices and pairs)';
+    } else {
+      $('figure-slices').hidden = false;
+      $('caption-ste').textContent = 'Static transmission error of the bevel pair (at the heel slice\'s virtual pinion base radius) over the mesh cycle';
+      $('caption-load').textContent = 'Load sharing between the Tredgold slices: each slice\'s share of the torque';
+      $('caption-face').textContent = 'Each slice\'s STE along its own line of action';
+      $('caption-stress').textContent = 'Fillet stress over the mesh cycle (largest over the slices and pairs)';
+    }
+  }
 
   // --- Start ----------------------------------------------------------------------------------
 
@@ -419,10 +652,14 @@
     if (error) { fail(error); return; }
     units = JSON.parse(ex.units());
     geometry = JSON.parse(ex.geometry());
+    kind = ex.kind();
+    state.kind = kind;
     state.torque = data.torque;
     const unmodifiedPtp = [];
     // The unmodified Harris curve, once: it does not change with the relief.
     for (let g = 0; g < 2; ++g) ex.setRelief(g, 'none', 'start_roll_deg', 0, 0);
+    // A face's unmodified gears have no lead modification either (the model's misalignment stays).
+    for (const item of data.lead) if (item.key !== 'mesh.misalignment') ex.setFaceKey(item.key, 0);
     const harrisError = ex.harris(harrisTorques());
     if (!harrisError) state.harrisUnmodified = scaled(ex.harrisPtp(), units.summary.deviation.per_si);
     for (let g = 0; g < 2; ++g) {
@@ -432,7 +669,18 @@
     // The amount sliders reach four times the unmodified gears' PTP STE, or 1.5 times the largest
     // amount of a design to load.
     ex.evaluateStatic();
-    let amountMax = 4 * JSON.parse(ex.staticSummary()).ste_ptp_m * units.input.deviation.per_si;
+    const first = JSON.parse(ex.staticSummary());
+    let amountMax = 4 * first.ste_ptp_m * units.input.deviation.per_si;
+    if (kind !== 'spur') {
+      // A face's PTP STE can be a fraction of a micrometre: the relief reaches four times the mean
+      // elastic approach instead (the size a tip relief is made to).
+      const ste = ex.unmodifiedSte();
+      let mean = 0;
+      for (const v of ste) mean += v / ste.length;
+      amountMax = Math.max(amountMax, 4 * Math.abs(mean) * units.input.deviation.per_si);
+      buildLead(Math.abs(mean));
+      setKindCaptions();
+    }
     for (const d of designs) for (const r of d.relief) if (r) amountMax = Math.max(amountMax, 1.5 * r.amount);
     for (let g = 0; g < 2; ++g) {
       setRange(gears[g].amount, 0, amountMax);
