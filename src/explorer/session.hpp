@@ -13,7 +13,7 @@
 // the thin slices of models/helical_static.hpp, a bevel model as its Tredgold slices
 // (models/bevel_mesh.hpp); the slices' tables are built once, and each evaluation resolves the
 // design's profile modification on them and solves the sliced static problem, exactly as those
-// models' own solutions do (tests/src/explorer_session_test.cpp). The lead of the design
+// models' own solutions do (tests/src/explorer_slices_test.cpp). The lead of the design
 // (crowning, end relief, helix slope, misalignment) is set key by key (setFaceKey).
 #pragma once
 

@@ -52,21 +52,25 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
     const [type, key, start, amount] = request.cases[0].relief[0];
     const torque = JSON.parse(ex.staticSummary()).torque_Nm / JSON.parse(ex.units()).input.torque.per_si;
     const torques = Array.from({length: 15}, (_, k) => 2 * torque * (k + 1) / 15);
+    // Wall time per call, and the process's CPU time (user + system) per call: on a shared machine
+    // the CPU time is what the work cost, the wall time adds the waits for a core.
     const time = (withHarris) => {
-      const rounds = [];
+      const rounds = [], cpu = [];
       for (let round = 0; round < 5; ++round) {
-        const t0 = process.hrtime.bigint();
+        const t0 = process.hrtime.bigint(), c0 = process.cpuUsage();
         for (let i = 0; i < request.repeat; ++i) {
           check(ex.setRelief(0, type, key, start, amount * (0.5 + 0.001 * (i % 1000))));
           check(ex.evaluateStatic());
           if (withHarris) check(ex.harris(torques));
         }
+        const c = process.cpuUsage(c0);
         rounds.push(Number(process.hrtime.bigint() - t0) / 1e3 / request.repeat);
+        cpu.push((c.user + c.system) / request.repeat);
       }
-      return rounds;
+      return [rounds, cpu];
     };
-    out.static_us = time(false);
-    out.redraw_us = time(true);
+    [out.static_us, out.static_cpu_us] = time(false);
+    [out.redraw_us, out.redraw_cpu_us] = time(true);
   }
   process.stdout.write(JSON.stringify(out) + '\n');
 }).catch((e) => { process.stderr.write(String(e && e.stack ? e.stack : e) + '\n'); process.exit(1); });

@@ -160,6 +160,27 @@ def not_blank(png, what):
     assert blue > 500, f"{what}: no chart curve in the screenshot ({blue} pixels of the current design's colour)"
 
 
+def open_with_downloads(browser, tmp_path, model):
+    """explore.html of `model` opened, downloads going to the folder returned."""
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    gearopt("explore", GEARS / model, "--out", tmp_path, "--quiet")
+    downloads = tmp_path / "downloads"
+    downloads.mkdir()
+    browser.call("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(downloads)})
+    open_page(browser, tmp_path / "explore.html")
+    return downloads
+
+
+def download_design(browser, downloads):
+    """Clicks the page's download button; the YAML file it wrote."""
+    left, top, width, height = browser.centre("download")
+    browser.click(left + width / 2, top + height / 2)
+    for _ in deadline_loop("the downloaded design", 30):
+        files = [f for f in downloads.iterdir() if f.suffix == ".yaml"]
+        if files:
+            return files[0]
+
+
 @pytest.mark.parametrize("model", ["TEST-1.IN", "TEST-2.IN", "TEST-3.IN", "TEST-1-metric.yaml"])
 def test_the_page_loads_and_shows_gearopt_static(browser, tmp_path, model):
     gearopt("explore", GEARS / model, "--out", tmp_path, "--quiet")
@@ -172,12 +193,7 @@ def test_the_page_loads_and_shows_gearopt_static(browser, tmp_path, model):
 
 
 def test_the_amount_slider_moves_the_design_and_the_download_reads_back(browser, tmp_path):
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    gearopt("explore", GEARS / "TEST-1.IN", "--out", tmp_path, "--quiet")
-    downloads = tmp_path / "downloads"
-    downloads.mkdir()
-    browser.call("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(downloads)})
-    open_page(browser, tmp_path / "explore.html")
+    downloads = open_with_downloads(browser, tmp_path, "TEST-1.IN")
     before = browser.evaluate("document.getElementById('ptp-ste').textContent")
 
     # Drag-free move: a click on the slider track puts the thumb there (30 % of the range).
@@ -192,13 +208,7 @@ def test_the_amount_slider_moves_the_design_and_the_download_reads_back(browser,
     assert shown == printed_ptp(GEARS / "TEST-1.IN", "--set", f"modification.pinion.amount={amount}")
 
     # The design as a model file: gearopt reads it back to the page's numbers.
-    left, top, width, height = browser.centre("download")
-    browser.click(left + width / 2, top + height / 2)
-    for _ in deadline_loop("the downloaded design", 30):
-        files = [f for f in downloads.iterdir() if f.suffix == ".yaml"]
-        if files:
-            break
-    design = files[0]
+    design = download_design(browser, downloads)
     assert printed_ptp(design) == shown
     native = json.loads(gearopt("static", design, "--quiet", "--json", "-").stdout)
     page = browser.evaluate("window.gearoptExplorer.lastStatic.ste_ptp_m")
@@ -291,12 +301,7 @@ def native_case(tmp_path, request):
 
 def test_a_helical_face_lead_sliders_redraw_k_hbeta_and_the_download_reads_back(browser, tmp_path):
     """Issue 25 item 4: the misalignment and crowning sliders of HELICAL-1 move K_Hβ to the native value."""
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    gearopt("explore", GEARS / "HELICAL-1.yaml", "--out", tmp_path, "--quiet")
-    downloads = tmp_path / "downloads"
-    downloads.mkdir()
-    browser.call("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(downloads)})
-    open_page(browser, tmp_path / "explore.html")
+    downloads = open_with_downloads(browser, tmp_path, "HELICAL-1.yaml")
     assert browser.evaluate("window.gearoptExplorer.kind") == "face"
     document = tmp_path / "model.json"
     gearopt("convert", GEARS / "HELICAL-1.yaml", "--quiet", "--json", document)
@@ -326,13 +331,7 @@ def test_a_helical_face_lead_sliders_redraw_k_hbeta_and_the_download_reads_back(
     assert float(shown) > float(aligned["face_load_factor_text"])  # misalignment loads one end
 
     # The design as a model file: the model reader and the helical static solution give the page's numbers.
-    left, top, width, height = browser.centre("download")
-    browser.click(left + width / 2, top + height / 2)
-    for _ in deadline_loop("the downloaded design", 30):
-        files = [f for f in downloads.iterdir() if f.suffix == ".yaml"]
-        if files:
-            break
-    design = files[0]
+    design = download_design(browser, downloads)
     text = design.read_text()
     readback = native_case(tmp_path, {"model": str(design), "cases": [{"relief": None, "torque": None}]})
     assert readback["face_load_factor"] == page["face_load_factor"] or \
