@@ -493,6 +493,12 @@
     state.staticCount += 1;
     $('static-time').textContent = (t2 - t0).toFixed(2) + ' ms';
     $('static-detail').textContent = 'evaluation ' + (t1 - t0).toFixed(2) + ' ms, charts ' + (t2 - t1).toFixed(2) + ' ms';
+    // A solve that did not converge is said, not shown as a result.
+    if (summary.converged === false) {
+      status('the static solution did not converge for this design: its numbers are not shown as results', true);
+      $('ptp-ste').textContent = 'not converged';
+      return false;
+    }
     status('Ready: ' + data.title, false);
     return true;
   }
