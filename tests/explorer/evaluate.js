@@ -1,10 +1,12 @@
 // Runs the explorer's WebAssembly evaluator under Node on a model document and prints what it
-// computes, as JSON, for tests/python/test_explorer.py to compare with the native command line.
+// computes, as JSON, for tests/python/test_explorer.py to compare with the native command line
+// (spur models) or with the same calls built natively (tests/explorer/evaluate_native.cpp: slices).
 //
 //   node tests/explorer/evaluate.js ASSETS_DIR REQUEST.json
 //
 // REQUEST: {"document": "<model document path>", "cases": [{"relief": [[type, start_key, start,
-// amount] | null, ...2], "torque": model units | null, "harris": [torques] | null,
+// amount] | null, ...2], "face": {lead key: value in model units} (a face's lead sliders,
+// optional), "torque": model units | null, "harris": [torques] | null,
 // "survey": [rpm, ...] | null}, ...], "repeat": N (optional: time N static evaluations and redraws,
 // the first case's pinion relief varied)}
 'use strict';
@@ -25,13 +27,11 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
       const r = c.relief ? c.relief[g] : null;
       check(r === null ? ex.useModelRelief(g) : ex.setRelief(g, r[0], r[1], r[2], r[3]));
     }
+    if (c.face) for (const [key, value] of Object.entries(c.face)) check(ex.setFaceKey(key, value));
     if (c.torque !== null && c.torque !== undefined) check(ex.setTorque(c.torque));
     check(ex.evaluateStatic());
     const result = JSON.parse(ex.staticSummary());
-    result.ste_m = Array.from(ex.ste());
-    result.pair_load_N = Array.from(ex.pairLoad());
-    result.pinion_fillet_stress_Pa = Array.from(ex.pinionStress());
-    result.gear_fillet_stress_Pa = Array.from(ex.gearStress());
+    for (const name of JSON.parse(ex.arrayNames())) result[name] = Array.from(ex.array(name));
     if (c.harris) {
       check(ex.harris(c.harris));
       result.harris_ste_ptp_m = Array.from(ex.harrisPtp());
@@ -52,21 +52,25 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
     const [type, key, start, amount] = request.cases[0].relief[0];
     const torque = JSON.parse(ex.staticSummary()).torque_Nm / JSON.parse(ex.units()).input.torque.per_si;
     const torques = Array.from({length: 15}, (_, k) => 2 * torque * (k + 1) / 15);
+    // Wall time per call, and the process's CPU time (user + system) per call: on a shared machine
+    // the CPU time is what the work cost, the wall time adds the waits for a core.
     const time = (withHarris) => {
-      const rounds = [];
+      const rounds = [], cpu = [];
       for (let round = 0; round < 5; ++round) {
-        const t0 = process.hrtime.bigint();
+        const t0 = process.hrtime.bigint(), c0 = process.cpuUsage();
         for (let i = 0; i < request.repeat; ++i) {
           check(ex.setRelief(0, type, key, start, amount * (0.5 + 0.001 * (i % 1000))));
           check(ex.evaluateStatic());
           if (withHarris) check(ex.harris(torques));
         }
+        const c = process.cpuUsage(c0);
         rounds.push(Number(process.hrtime.bigint() - t0) / 1e3 / request.repeat);
+        cpu.push((c.user + c.system) / request.repeat);
       }
-      return rounds;
+      return [rounds, cpu];
     };
-    out.static_us = time(false);
-    out.redraw_us = time(true);
+    [out.static_us, out.static_cpu_us] = time(false);
+    [out.redraw_us, out.redraw_cpu_us] = time(true);
   }
   process.stdout.write(JSON.stringify(out) + '\n');
 }).catch((e) => { process.stderr.write(String(e && e.stack ? e.stack : e) + '\n'); process.exit(1); });
