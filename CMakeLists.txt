@@ -208,7 +208,7 @@ if(GEAROPT_BUILD_TESTS)
   # The explorer's evaluations built natively, for the WebAssembly-against-native tests of the
   # slice models (tests/python/test_explorer.py).
   add_executable(gearopt_explorer_native ${PROJECT_SOURCE_DIR}/tests/explorer/evaluate_native.cpp)
-  target_link_libraries(gearopt_explorer_native PRIVATE gearopt_app)
+  target_link_libraries(gearopt_explorer_native PRIVATE gearopt_core)
   target_compile_options(gearopt_explorer_native PRIVATE ${GEAROPT_WARNINGS})
   add_dependencies(gearopt_tests gearopt_explorer_native)
   include(GoogleTest)
