@@ -2,7 +2,9 @@
 // whole speed survey on all cores.
 #include <benchmark/benchmark.h>
 
+#include "models/continuation.hpp"
 #include "models/dynamic_analysis.hpp"
+#include "models/helical_dynamics.hpp"
 #include "tests/models/cases.hpp"
 
 namespace gearopt {
@@ -35,6 +37,35 @@ void BM_DynamicSurveyTest3(benchmark::State& state) {
   state.SetLabel("201 speeds, 3000-8000 rpm, all cores");
 }
 BENCHMARK(BM_DynamicSurveyTest3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The helical face in the dynamic model (models/helical_dynamics.hpp): HELICAL-1 (4-DOF drive) as N
+// slices, one steady state at 0.8 of the gear-pair mode (shooting from the static state, as the
+// first speed of a survey). The cost per pair per step against the spur's above: the integrator
+// loops over every slice's pairs at every force evaluation.
+void BM_HelicalDynamicSteadyState(benchmark::State& state) {
+  const GearSystem s = testing::loadCase("HELICAL-1.yaml");
+  const int slices = static_cast<int>(state.range(0));
+  const HelicalFace face = buildHelicalFace(s, slices);
+  const HelicalFaceDesign design = helicalFaceDesign(s, face, resolveModelProfile(face, s.torque));
+  const SlicedDynamicWorkspace w = buildHelicalDynamicWorkspace(s, face, design, s.torque);
+  const double rpm = rpmAtFrequencyRatio(w.drive, 0.8);
+  int periods = 0, steps = 0;
+  for (auto _ : state) {
+    const HelicalDynamicResult r = solveHelicalDynamic(face, w, rpm);
+    periods = r.dynamic.periodsToSteadyState;
+    steps = r.dynamic.stepsPerPeriod;
+    benchmark::DoNotOptimize(r.peakDynamicLineLoad);
+  }
+  state.counters["pairs"] = w.mesh.pairs;
+  state.counters["periods"] = periods;
+  state.counters["steps"] = steps;
+  // CPU time per pair per integrator step (4 force evaluations), periods integrated counted.
+  state.counters["ns_per_pair_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * periods * steps * w.mesh.pairs * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel("HELICAL-1, one core, 0.8 of the gear-pair mode");
+}
+BENCHMARK(BM_HelicalDynamicSteadyState)->Arg(12)->Arg(48)->Arg(96)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace gearopt

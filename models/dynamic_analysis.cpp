@@ -74,7 +74,10 @@ PeriodPeaks densePeaks(const TorsionalIntegrator& integ, const PeriodTrace& trac
   };
   std::vector<double> sampled(static_cast<std::size_t>(N + 1));
   std::array<double, 6> result{};
-  MeshSample scratch;
+  // The dense evaluations' sample, reused by each thread (its pair storage grows once).
+  thread_local MeshSample scratch;
+  scratch.load.resize(static_cast<std::size_t>(P));
+  scratch.friction.resize(static_cast<std::size_t>(P));
   for (int which = 0; which < 6; ++which) {
     if ((which == 1 || which == 2) && !stress) continue;
     double hi = -std::numeric_limits<double>::infinity(), lo = -hi;
@@ -139,8 +142,8 @@ DynamicResult solveDynamic(const DriveTrain& drive, const DynamicMesh& mesh, dou
   thread_local PeriodTrace trace, best;
   buildExcitation(mesh, N, excitation);
   const TorsionalIntegrator integ(drive, excitation, rpm);
-  trace.resize(N);
-  best.resize(N);
+  trace.resize(N, P);
+  best.resize(N, P);
 
   const double ratio = drive.baseRadiusPinion / drive.baseRadiusGear;
   const detail::Gauge gauge = detail::gaugeOf(drive);

@@ -196,15 +196,20 @@ struct TorsionalState {
   std::array<double, 4> v{};  // rad/s
 };
 
-// The most pairs the integrator carries: a spur mesh has 2 or 3, a sliced mesh (a bevel pair's
-// Tredgold slices, a helical face's slices) its slices' pairs together.
-inline constexpr int kMaxDynamicPairs = 32;
+// The most pairs a dynamic mesh may have: a spur mesh has 2 or 3, a sliced mesh (a bevel pair's
+// Tredgold slices, a helical face's slices) its slices' pairs together. The integrator's storage
+// is sized from the mesh's own pairs (buildExcitation, PeriodTrace::resize); this only bounds the
+// memory a run takes (the excitation holds 8 values per pair per half step: 2048 pairs at 1000
+// steps per period are 260 MB), above the 400 slices × 4 pairs of the largest helical face.
+inline constexpr int kMaxDynamicPairs = 2048;
 
 // What one instant of the integration saw, for the outputs.
 struct MeshSample {
   double approach = 0.0;          // X = R_b1 q₁ − R_b2 q₂, m (the dynamic transmission error)
-  std::array<double, kMaxDynamicPairs> load{};      // drive-side pair loads, N (index j < pairs)
-  std::array<double, kMaxDynamicPairs> friction{};  // friction coefficient of each pair
+  // Per pair j < pairs, sized by PeriodTrace::resize (or the caller); left empty, the pairs are
+  // not recorded (the integration's steps outside a trace).
+  std::vector<double> load;       // drive-side pair loads, N
+  std::vector<double> friction;   // friction coefficient of each pair
   double coastLoad = 0.0;         // N
   double meshForce = 0.0;         // Σ λ_j W_j, N: the drive-side pair loads' moment about the pinion axis / R_b1
   double frictionTorquePinion = 0.0;  // N·m, about the pinion axis
@@ -217,7 +222,7 @@ struct PeriodTrace {
   std::vector<TorsionalState> state;
   std::vector<std::array<double, 4>> acceleration;
   std::vector<MeshSample> sample;
-  void resize(int steps);
+  void resize(int steps, int pairs);  // reuses the storage it has
 };
 
 // Fixed-step Runge–Kutta–Nyström integration of whole mesh periods (DANST; Kreyszig's
@@ -251,7 +256,7 @@ class TorsionalIntegrator {
   double nominalLoadTorque() const;
 
  private:
-  struct Point;  // the excitation at one instant
+  template <class Point>  // the excitation at one instant (torsional_integrator.cpp)
   void forces(const Point& point, const TorsionalState& y, double loadTorque, std::array<double, 4>& a,
               MeshSample* sample) const;
   const DriveTrain& drive_;

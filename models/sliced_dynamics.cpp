@@ -6,7 +6,7 @@
 namespace gearopt {
 
 DynamicMesh buildSlicedDynamicMesh(const SlicedMesh& mesh, const SlicedStaticResult& modified,
-                                   const SlicedStaticResult& unmodified) {
+                                   const SlicedStaticResult& unmodified, const std::string& slicesKey) {
   const std::size_t N = mesh.slices.size();
   if (N == 0 || modified.slices.size() != N || unmodified.slices.size() != N) {
     throw std::invalid_argument("buildSlicedDynamicMesh: one static result per slice");
@@ -20,9 +20,9 @@ DynamicMesh buildSlicedDynamicMesh(const SlicedMesh& mesh, const SlicedStaticRes
   for (const auto& t : mesh.slices) P = std::max(P, t->pairs);
   const int pairs = static_cast<int>(N) * P;
   if (pairs > kMaxDynamicPairs) {
-    throw ModelError("bevel.slices", "the slices have {0} tooth pairs together, more than the dynamic model's {1}",
+    throw ModelError(slicesKey, "the slices have {0} tooth pairs together, more than the dynamic model's {1}",
                      {plainValue(pairs), plainValue(kMaxDynamicPairs)},
-                     {{{"bevel.slices"}, "fewer slices", {}}});
+                     {{{slicesKey}, "fewer slices", {}}});
   }
   DynamicMesh m;
   m.positions = M;
@@ -79,7 +79,8 @@ DynamicMesh buildSlicedDynamicMesh(const SlicedMesh& mesh, const SlicedStaticRes
 }
 
 SlicedDynamicWorkspace buildSlicedDynamicWorkspace(const GearSystem& drive, const SlicedMesh& mesh,
-                                                   const std::vector<SliceDesign>& designs, double torque) {
+                                                   const std::vector<SliceDesign>& designs, double torque,
+                                                   const std::string& slicesKey) {
   SlicedDynamicWorkspace w;
   w.modified = solveSlicedStatic(mesh, designs, torque);
   // The coast flanks carry no profile modification (as for one mesh); a lead modification or
@@ -88,7 +89,7 @@ SlicedDynamicWorkspace buildSlicedDynamicWorkspace(const GearSystem& drive, cons
   std::vector<SliceDesign> plain = designs;
   for (SliceDesign& d : plain) d.profile = &none;
   w.unmodified = solveSlicedStatic(mesh, plain, torque);
-  w.mesh = buildSlicedDynamicMesh(mesh, w.modified, w.unmodified);
+  w.mesh = buildSlicedDynamicMesh(mesh, w.modified, w.unmodified, slicesKey);
   w.drive = buildDriveTrain(drive, mesh.slices.front()->geometry, w.modified.meanMeshStiffness, torque);
   return w;
 }

@@ -17,6 +17,7 @@
 // N identical slices of b/N give the spur of width b (tests/models/sliced_dynamics_test.cpp).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "models/dynamic_analysis.hpp"
@@ -26,11 +27,15 @@ namespace gearopt {
 
 // The dynamic mesh of a sliced mesh from its static solutions at the operating torque, with the
 // slices' designs (`modified`) and without modification (`unmodified`, for the coast flanks).
-// Pairs: slice j's pair p is pair j·P + p, P the most pairs of any slice. Throws ModelError when
-// the slices together have more than kMaxDynamicPairs pairs, std::invalid_argument when the
-// mesh's reference radius is not its first slice's base radius or the results do not fit it.
+// Pairs: slice j's pair p is pair j·P + p, P the most pairs of any slice. The integrator's
+// storage is sized from the pairs when a run starts (buildExcitation, PeriodTrace::resize), so
+// any number of slices runs; a mesh of more than kMaxDynamicPairs pairs is refused with a
+// ModelError naming `slicesKey`, the model's own key for its number of slices (bevel.slices,
+// mesh.slices), as an input that asks for more memory than a run should take. Throws
+// std::invalid_argument when the mesh's reference radius is not its first slice's base radius
+// or the results do not fit it.
 DynamicMesh buildSlicedDynamicMesh(const SlicedMesh& mesh, const SlicedStaticResult& modified,
-                                   const SlicedStaticResult& unmodified);
+                                   const SlicedStaticResult& unmodified, const std::string& slicesKey);
 
 // Everything a sliced dynamic run needs, as DynamicWorkspace for one mesh. `drive` supplies the
 // drive model, inertias, shafts, damping and solution settings (a slice system of the model, e.g.
@@ -44,6 +49,7 @@ struct SlicedDynamicWorkspace {
   DriveTrain drive;
 };
 SlicedDynamicWorkspace buildSlicedDynamicWorkspace(const GearSystem& drive, const SlicedMesh& mesh,
-                                                   const std::vector<SliceDesign>& designs, double torque);
+                                                   const std::vector<SliceDesign>& designs, double torque,
+                                                   const std::string& slicesKey);
 
 }  // namespace gearopt

@@ -129,7 +129,7 @@ ShootResult shoot(const TorsionalIntegrator& integ, const Gauge& gauge, Torsiona
   // The trial steps' trace: reused by each thread (a period's trace is some 100 kB; allocating
   // it per call would cost more than the period).
   thread_local PeriodTrace trial;
-  if (trace) trial.resize(integ.excitation().steps);
+  if (trace) trial.resize(integ.excitation().steps, integ.excitation().pairs);
   gauge.normalise(start);
   Vec8 z = f.pack(start, loadTorque);
   Vec8 r = f.residual(z, trace);
@@ -308,7 +308,7 @@ SteadyState findSteadyState(const TorsionalIntegrator& integ, const TorsionalSta
   // 1. Shooting on the one-period map.
   ShootResult first;
   if (options.shooting) {
-    if (trace) trace->resize(integ.excitation().steps);
+    if (trace) trace->resize(integ.excitation().steps, integ.excitation().pairs);
     first = shoot(integ, gauge, start, startTorque, angleScale, rateScale, options.tolerance, drive.maxPeriods, 1, warm,
                   trace);
     ss.periods = first.periods;

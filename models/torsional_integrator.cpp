@@ -153,16 +153,26 @@ void buildExcitation(const DynamicMesh& m, int steps, MeshExcitation& x) {
   }
 }
 
-void PeriodTrace::resize(int steps) {
+void PeriodTrace::resize(int steps, int pairs) {
   const std::size_t n = static_cast<std::size_t>(steps + 1);
   state.resize(n);
   acceleration.resize(n);
   sample.resize(n);
+  for (MeshSample& m : sample) {
+    m.load.resize(static_cast<std::size_t>(pairs));
+    m.friction.resize(static_cast<std::size_t>(pairs));
+  }
 }
 
-// The excitation at one instant: pointers into the tables at a half-step instant, or into a
-// local interpolated copy between them.
-struct TorsionalIntegrator::Point {
+namespace {
+
+// One pair's excitation at one instant.
+struct PairExcitation {
+  double stiffness, separation, separationRate, lambda, lambdaRate, s;
+};
+
+// The excitation at one of the half-step instants: the tables' own values.
+struct AtInstant {
   const double* stiffness;
   const double* separation;
   const double* separationRate;
@@ -170,7 +180,41 @@ struct TorsionalIntegrator::Point {
   const double* lambdaRate;
   const double* s;
   double coastStiffness;
+  PairExcitation pair(int j) const {
+    return {stiffness[j], separation[j], separationRate[j], lambda[j], lambdaRate[j], s[j]};
+  }
 };
+
+// The excitation at a fraction f of the way from one half-step instant to the next, per pair on
+// demand (no storage, so any number of pairs). Between two instants a pair touches only where it
+// can at both (as between positions); exactly at an instant it has that instant's values. The
+// rates are the slopes of the interval, which the earlier instant carries.
+struct BetweenInstants {
+  const MeshExcitation& x;
+  std::size_t a, b;  // the two instants' first pair
+  double f;
+  double coastStiffness;
+  PairExcitation pair(int j) const {
+    const std::size_t ua = a + static_cast<std::size_t>(j), ub = b + static_cast<std::size_t>(j);
+    const bool aOn = x.stiffness[ua] > 0.0, bOn = x.stiffness[ub] > 0.0;
+    if (aOn && bOn) {
+      return {x.stiffness[ua] + f * (x.stiffness[ub] - x.stiffness[ua]),
+              x.separation[ua] + f * (x.separation[ub] - x.separation[ua]),
+              x.separationRate[ua],
+              x.lambda[ua] + f * (x.lambda[ub] - x.lambda[ua]),
+              x.lambdaRate[ua],
+              x.s[ua] + f * (x.s[ub] - x.s[ua])};
+    }
+    if ((f == 0.0 && aOn) || (f == 1.0 && bOn)) {
+      const std::size_t only = f == 0.0 ? ua : ub;
+      return {x.stiffness[only], x.separation[only], x.separationRate[only],
+              x.lambda[only],    x.lambdaRate[only], x.s[only]};
+    }
+    return {0.0, 0.0, 0.0, 1.0, 0.0, 0.0};
+  }
+};
+
+}  // namespace
 
 TorsionalIntegrator::TorsionalIntegrator(const DriveTrain& drive, const MeshExcitation& excitation, double rpm)
     : drive_(drive), excitation_(excitation) {
@@ -187,6 +231,7 @@ double TorsionalIntegrator::nominalLoadTorque() const {
   return drive_.motorTorque * drive_.baseRadiusGear / drive_.baseRadiusPinion;
 }
 
+template <class Point>
 void TorsionalIntegrator::forces(const Point& x, const TorsionalState& y, double loadTorque, std::array<double, 4>& a,
                                  MeshSample* sample) const {
   const DriveTrain& d = drive_;
@@ -195,15 +240,15 @@ void TorsionalIntegrator::forces(const Point& x, const TorsionalState& y, double
   const double Xd = rb1 * y.v[1] - rb2 * y.v[2];
   const double phaseRate = 1.0 / meshPeriod_;  // du/dt
   const int P = excitation_.pairs;
+  const bool record = sample && sample->load.size() >= static_cast<std::size_t>(P) &&
+                      sample->friction.size() >= static_cast<std::size_t>(P);
 
-  // Pairs in contact and their approach; the mesh damping is shared among them by stiffness.
-  double approach[kMaxDynamicPairs], rate[kMaxDynamicPairs];
+  // Pairs in contact; the mesh damping is shared among them by stiffness. (Two passes over the
+  // pairs, the approach recomputed in the second, so that no per-pair storage is needed.)
   double contactStiffness = 0.0;
   for (int j = 0; j < P; ++j) {
-    const double k = x.stiffness[j];
-    approach[j] = k > 0.0 ? x.lambda[j] * X - x.separation[j] : -1.0;
-    rate[j] = x.lambda[j] * Xd + (x.lambdaRate[j] * X - x.separationRate[j]) * phaseRate;
-    if (approach[j] > 0.0) contactStiffness += k;
+    const PairExcitation e = x.pair(j);
+    if (e.stiffness > 0.0 && e.lambda * X - e.separation > 0.0) contactStiffness += e.stiffness;
   }
   double meshForce = 0.0;  // Σ λ_j W_j along the line of action
   double tf1 = 0.0, tf2 = 0.0;
@@ -211,17 +256,19 @@ void TorsionalIntegrator::forces(const Point& x, const TorsionalState& y, double
   const double w1 = omega_[1] + y.v[1], w2 = omega_[2] + y.v[2];
   const double dampingPerStiffness = contactStiffness > 0.0 ? d.meshDamping / contactStiffness : 0.0;
   for (int j = 0; j < P; ++j) {
+    const PairExcitation e = x.pair(j);
     double load = 0.0, mu = 0.0;
-    if (approach[j] > 0.0) {
-      const double k = x.stiffness[j];
-      load = std::max(0.0, k * (approach[j] + dampingPerStiffness * rate[j]));
-      meshForce += x.lambda[j] * load;
+    const double approach = e.lambda * X - e.separation;
+    if (e.stiffness > 0.0 && approach > 0.0) {
+      const double rate = e.lambda * Xd + (e.lambdaRate * X - e.separationRate) * phaseRate;
+      load = std::max(0.0, e.stiffness * (approach + dampingPerStiffness * rate));
+      meshForce += e.lambda * load;
       if (friction && load > 0.0) {
         // Sliding and rolling (sum) velocities from the radii of curvature ρ₁ = s, ρ₂ = C sin φ′ − s
         // (a slice's scaled by its c).
         const auto ju = static_cast<std::size_t>(j);
         const double c = excitation_.pairArmScale.empty() ? 1.0 : excitation_.pairArmScale[ju];
-        const double rho1 = c * x.s[j], rho2 = c * (d.lineOfActionLength - x.s[j]);
+        const double rho1 = c * e.s, rho2 = c * (d.lineOfActionLength - e.s);
         const double vs = rho1 * w1 - rho2 * w2, vt = rho1 * w1 + rho2 * w2;
         const double width = excitation_.pairFaceWidth.empty() ? d.faceWidth : excitation_.pairFaceWidth[ju];
         mu = frictionCoefficient(d.lubrication, {std::abs(vs), vt, load, width, d.lubricantViscosity});
@@ -230,7 +277,7 @@ void TorsionalIntegrator::forces(const Point& x, const TorsionalState& y, double
         tf2 += force * rho2;
       }
     }
-    if (sample) {
+    if (record) {
       sample->load[static_cast<std::size_t>(j)] = load;
       sample->friction[static_cast<std::size_t>(j)] = mu;
     }
@@ -273,9 +320,9 @@ void TorsionalIntegrator::accelerations(int instant, const TorsionalState& y, do
                                         std::array<double, 4>& a, MeshSample* sample) const {
   const MeshExcitation& x = excitation_;
   const std::size_t base = static_cast<std::size_t>(instant * x.pairs);
-  const Point p{x.stiffness.data() + base, x.separation.data() + base, x.separationRate.data() + base,
-                x.lambda.data() + base,    x.lambdaRate.data() + base, x.s.data() + base,
-                x.coastStiffness[static_cast<std::size_t>(instant)]};
+  const AtInstant p{x.stiffness.data() + base, x.separation.data() + base, x.separationRate.data() + base,
+                    x.lambda.data() + base,    x.lambdaRate.data() + base, x.s.data() + base,
+                    x.coastStiffness[static_cast<std::size_t>(instant)]};
   forces(p, y, loadTorque, a, sample);
 }
 
@@ -286,38 +333,11 @@ void TorsionalIntegrator::meshLoads(double instant, const TorsionalState& y, Mes
   int i0 = std::min(static_cast<int>(std::floor(instant)), last - 1);
   const double f = instant - i0;
   const int P = x.pairs;
-  double k[kMaxDynamicPairs], e[kMaxDynamicPairs], er[kMaxDynamicPairs], l[kMaxDynamicPairs], lr[kMaxDynamicPairs],
-      s[kMaxDynamicPairs];
-  const std::size_t a = static_cast<std::size_t>(i0 * P), b = static_cast<std::size_t>((i0 + 1) * P);
-  for (int j = 0; j < P; ++j) {
-    const std::size_t ua = a + static_cast<std::size_t>(j), ub = b + static_cast<std::size_t>(j);
-    // Between two instants a pair touches only where it can at both (as between positions);
-    // exactly at an instant it has that instant's values. The rates are the slopes of the
-    // interval, which the earlier instant carries.
-    const bool aOn = x.stiffness[ua] > 0.0, bOn = x.stiffness[ub] > 0.0;
-    const std::size_t only = f == 0.0 ? ua : ub;
-    if (aOn && bOn) {
-      k[j] = x.stiffness[ua] + f * (x.stiffness[ub] - x.stiffness[ua]);
-      e[j] = x.separation[ua] + f * (x.separation[ub] - x.separation[ua]);
-      l[j] = x.lambda[ua] + f * (x.lambda[ub] - x.lambda[ua]);
-      s[j] = x.s[ua] + f * (x.s[ub] - x.s[ua]);
-      er[j] = x.separationRate[ua];
-      lr[j] = x.lambdaRate[ua];
-    } else if ((f == 0.0 && aOn) || (f == 1.0 && bOn)) {
-      k[j] = x.stiffness[only];
-      e[j] = x.separation[only];
-      l[j] = x.lambda[only];
-      s[j] = x.s[only];
-      er[j] = x.separationRate[only];
-      lr[j] = x.lambdaRate[only];
-    } else {
-      k[j] = 0.0, e[j] = 0.0, l[j] = 1.0, s[j] = 0.0, er[j] = 0.0, lr[j] = 0.0;
-    }
-  }
   const double kc = x.coastStiffness[static_cast<std::size_t>(i0)] +
                     f * (x.coastStiffness[static_cast<std::size_t>(i0 + 1)] - x.coastStiffness[static_cast<std::size_t>(i0)]);
+  const BetweenInstants between{x, static_cast<std::size_t>(i0 * P), static_cast<std::size_t>((i0 + 1) * P), f, kc};
   std::array<double, 4> ignored;
-  forces(Point{k, e, er, l, lr, s, kc}, y, 0.0, ignored, &sample);
+  forces(between, y, 0.0, ignored, &sample);
 }
 
 double TorsionalIntegrator::period(TorsionalState& y, double loadTorque, PeriodTrace* trace) const {

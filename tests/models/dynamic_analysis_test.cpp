@@ -158,7 +158,7 @@ TEST(DynamicAnalysis, LinearMeshMatchesClosedFormFrequencyResponse) {
       const SteadyState p = findSteadyState(integ, constantMeshEquilibrium(ch, T, k), T / ch.rb1 / k);
       ASSERT_EQ(p.response, ResponseType::Periodic) << pc.name << " " << ratio;
       PeriodTrace trace;
-      trace.resize(steps);
+      trace.resize(steps, x.pairs);
       TorsionalState y = p.start;
       integ.period(y, p.loadTorque, &trace);
       double lo = 1e300, hi = -1e300;
@@ -715,7 +715,7 @@ TEST(DynamicAnalysis, PeriodTwoOrbitIsTheLongIntegrationsPeak) {
   double tl = integ.nominalLoadTorque();
   const double ratio = w.drive.baseRadiusPinion / w.drive.baseRadiusGear;
   PeriodTrace trace;
-  trace.resize(N);
+  trace.resize(N, x.pairs);
   double peak = 0.0;
   for (int p = 0; p < 2000; ++p) {
     tl = integ.nominalLoadTorque() + integ.period(y, tl, &trace) / ratio;

@@ -12,6 +12,7 @@
 #include "models/lead_modification.hpp"
 #include "tests/figures.hpp"
 #include "tests/models/cases.hpp"
+#include "tests/models/slice_cases.hpp"
 
 namespace gearopt {
 namespace {
@@ -117,31 +118,12 @@ TEST(HelicalStatic, ConvergesInTheNumberOfSlices) {
 
 // --- The ideal mesh: constant stiffness per unit contact-line length --------------------------------
 
-// `face` with every pair of every slice given the same compliance per unit width (no Weber term),
-// and without contact extension (buildHelicalFace of a model without it): each slice's stiffness
-// at a position is its count of pairs on the line of action times a constant, and the mesh's the
-// discrete contact-line length.
-SlicedMesh idealMesh(const HelicalFace& face) {
-  std::vector<std::shared_ptr<const MeshTables>> slices;
-  for (const auto& t : face.mesh.slices) {
-    MeshTables ideal = *t;
-    for (std::size_t i = 0; i < ideal.pinionCompliance.size(); ++i) {
-      ideal.pinionCompliance[i] = 1e-9 * (0.001 / ideal.geometry.faceWidth);  // 1e-9 m/N for 1 mm of face
-      ideal.gearCompliance[i] = 0.0;
-      ideal.weber[i] = {};
-    }
-    packMeshTables(ideal);
-    slices.push_back(std::make_shared<const MeshTables>(std::move(ideal)));
-  }
-  return buildSlicedMesh(std::move(slices), face.mesh.referenceRadius);
-}
-
 void expectIdealStiffnessFollowsContactLines(const GearSystem& s, int N, bool integerOverlap) {
   const HelicalFace face = buildHelicalFace(s, N);
   const HelicalGeometry& h = face.helix;
   SCOPED_TRACE("ε_β = " + std::to_string(h.overlapRatio) + ", N = " + std::to_string(N));
   const ContactLinePattern pattern = contactLinePattern(h);
-  const SlicedMesh mesh = idealMesh(face);
+  const SlicedMesh mesh = testing::idealMesh(face);
   const Modification none;
   const std::vector<SliceDesign> designs(face.layout.size(), SliceDesign{&none, {}});
   const SlicedStaticResult r = solveSlicedStatic(mesh, designs, s.torque);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "models/helical_static.hpp"
 #include "models/slices.hpp"
 #include "tests/models/cases.hpp"
 
@@ -39,6 +40,25 @@ inline SlicedMesh tredgoldBevelSlices(SliceTableCache& cache, std::vector<Modifi
     mods.push_back(tipReliefFromTransition(slices.back()->geometry, 15e-6));
   }
   return buildSlicedMesh(slices);
+}
+
+// `face` with every pair of every slice given the same compliance per unit width (no Weber term),
+// and without contact extension (buildHelicalFace of a model without it): each slice's stiffness
+// at a position is its count of pairs on the line of action times a constant, and the mesh's the
+// discrete contact-line length.
+inline SlicedMesh idealMesh(const HelicalFace& face) {
+  std::vector<std::shared_ptr<const MeshTables>> slices;
+  for (const auto& t : face.mesh.slices) {
+    MeshTables ideal = *t;
+    for (std::size_t i = 0; i < ideal.pinionCompliance.size(); ++i) {
+      ideal.pinionCompliance[i] = 1e-9 * (0.001 / ideal.geometry.faceWidth);  // 1e-9 m/N for 1 mm of face
+      ideal.gearCompliance[i] = 0.0;
+      ideal.weber[i] = {};
+    }
+    packMeshTables(ideal);
+    slices.push_back(std::make_shared<const MeshTables>(std::move(ideal)));
+  }
+  return buildSlicedMesh(std::move(slices), face.mesh.referenceRadius);
 }
 
 }  // namespace gearopt::testing

@@ -29,7 +29,7 @@ void expectSlicesAreTheSpurDynamically(const GearSystem& s, int N, double rpm) {
   const SlicedMesh mesh = buildSlicedMesh(slices);
   const Modification mod = resolveModification(s, *slices[0], s.torque);
   const std::vector<SliceDesign> designs(static_cast<std::size_t>(N), SliceDesign{&mod, {}});
-  const SlicedDynamicWorkspace w = buildSlicedDynamicWorkspace(s, mesh, designs, s.torque);
+  const SlicedDynamicWorkspace w = buildSlicedDynamicWorkspace(s, mesh, designs, s.torque, "mesh.slices");
   EXPECT_EQ(w.mesh.pairs, N * spur.mesh.pairs);
   // The drive trains agree: the slices' mean stiffness is the spur's to round-off.
   ASSERT_EQ(w.drive.naturalFrequencies.size(), spur.drive.naturalFrequencies.size());
@@ -79,7 +79,7 @@ TEST(SlicedDynamics, BevelSlicesTendToTheirStaticLoadsAtLowSpeed) {
   std::vector<SliceDesign> designs;
   for (const Modification& m : mods) designs.push_back({&m, {}});
   const double torque = s.torque * mesh.torqueFactor;
-  SlicedDynamicWorkspace w = buildSlicedDynamicWorkspace(bevelDriveSystem(s, mesh), mesh.mesh, designs, torque);
+  SlicedDynamicWorkspace w = buildSlicedDynamicWorkspace(bevelDriveSystem(s, mesh), mesh.mesh, designs, torque, "bevel.slices");
   w.drive.friction = false;
   EXPECT_EQ(w.mesh.slicePairs * 3, w.mesh.pairs);
   double previous = 1.0;
