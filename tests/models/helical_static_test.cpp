@@ -19,15 +19,8 @@ namespace {
 
 using testing::recordFigure;
 
-double relative(double a, double b) {
-  const double scale = std::max(std::abs(a), std::abs(b));
-  return scale == 0.0 ? 0.0 : std::abs(a - b) / scale;
-}
-
-GearSystem unmodified(GearSystem s) {
-  for (auto& m : s.modification) m.type = ModificationType::None;
-  return s;
-}
+using testing::relative;
+using testing::unmodified;
 
 HelicalStaticResult solve(const GearSystem& s, int slices) {
   const HelicalFace face = buildHelicalFace(s, slices);

@@ -1,6 +1,8 @@
 // Sliced meshes for the slice tests and benchmarks (models/slices.hpp).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -9,6 +11,18 @@
 #include "tests/models/cases.hpp"
 
 namespace gearopt::testing {
+
+// |a − b| relative to the larger magnitude (0 for two zeros).
+inline double relative(double a, double b) {
+  const double scale = std::max(std::abs(a), std::abs(b));
+  return scale == 0.0 ? 0.0 : std::abs(a - b) / scale;
+}
+
+// `s` without its profile modifications.
+inline GearSystem unmodified(GearSystem s) {
+  for (auto& m : s.modification) m.type = ModificationType::None;
+  return s;
+}
 
 // Linear tip relief of `amount` on both gears from each one's first transition point.
 inline Modification tipReliefFromTransition(const MeshGeometry& g, double amount) {

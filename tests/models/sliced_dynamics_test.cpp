@@ -11,14 +11,12 @@
 #include "models/bevel_mesh.hpp"
 #include "models/continuation.hpp"
 #include "tests/models/cases.hpp"
+#include "tests/models/slice_cases.hpp"
 
 namespace gearopt {
 namespace {
 
-double relative(double a, double b) {
-  const double scale = std::max(std::abs(a), std::abs(b));
-  return scale == 0.0 ? 0.0 : std::abs(a - b) / scale;
-}
+using testing::relative;
 
 void expectSlicesAreTheSpurDynamically(const GearSystem& s, int N, double rpm) {
   SCOPED_TRACE(s.name + ", N = " + std::to_string(N) + ", " + std::to_string(rpm) + " rpm");
