@@ -200,7 +200,7 @@ struct TorsionalState {
 // Tredgold slices, a helical face's slices) its slices' pairs together. The integrator's storage
 // is sized from the mesh's own pairs (buildExcitation, PeriodTrace::resize); this only bounds the
 // memory a run takes (the excitation holds 8 values per pair per half step: 2048 pairs at 1000
-// steps per period are 260 MB), above the 400 slices × 4 pairs of the largest helical face.
+// steps per period are 260 MB), above the 400 slices × 5 pairs of the largest HELICAL-1 face.
 inline constexpr int kMaxDynamicPairs = 2048;
 
 // What one instant of the integration saw, for the outputs.
