@@ -22,6 +22,10 @@ ArgumentNames ArgumentNames::functions() {
   names.strict = "strict";
   names.samples = "samples";
   names.lossScale = "loss_scale";
+  names.direction = "direction";
+  names.ratio = "ratio";
+  names.points = "points";
+  names.periods = "periods";
   return names;
 }
 

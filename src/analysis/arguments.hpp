@@ -25,6 +25,10 @@ struct ArgumentNames {
   std::string strict = "--strict";
   std::string samples = "--samples";
   std::string lossScale = "--loss-scale";
+  std::string direction = "--direction";  // continuation sweeps and the bifurcation diagram
+  std::string ratio = "--ratio";
+  std::string points = "--points";
+  std::string periods = "--periods";
   // The names of the C++ package's and the Python module's arguments.
   static ArgumentNames functions();
 };

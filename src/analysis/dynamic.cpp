@@ -1,7 +1,12 @@
 #include "src/analysis/dynamic.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 
+#include "models/continuation.hpp"
 #include "models/errors.hpp"
 #include "models/geometry.hpp"
 #include "src/analysis/checks.hpp"
@@ -12,6 +17,8 @@
 #include "src/io/units.hpp"
 #include "src/parallel/batch.hpp"
 #include "src/parallel/distributed.hpp"
+#include "src/report/chart.hpp"
+#include "src/report/nonlinear_report.hpp"
 #include "src/study/fitted_spread.hpp"
 
 namespace gearopt::analysis {
@@ -38,6 +45,8 @@ std::string pointText(const std::string& speeds, double torque, UnitSystem units
 [[noreturn]] void badSpeed(const std::string& name, double value, const std::string& what, const std::string& expected) {
   badArgument(name, value, fieldOf(name), value, what, expected);
 }
+
+}  // namespace
 
 // Everything the dynamic solution needs at the run's torque, with the static solutions checked:
 // a static failure is a numerical failure too.
@@ -67,8 +76,6 @@ double runTorque(const io::LoadedModel& model, const std::optional<double>& torq
   return si;
 }
 
-}  // namespace
-
 DynamicRun runDynamic(const io::LoadedModel& model, const DynamicRequest& request) {
   const GearSystem& system = model.system;
   const ArgumentNames& names = request.names;
@@ -77,7 +84,15 @@ DynamicRun runDynamic(const io::LoadedModel& model, const DynamicRequest& reques
   c.torque = runTorque(model, request.torque, names);
   DynamicWorkspace workspace = checkedWorkspace(model, c.torque);
   const double speed = request.rpm.value_or(system.rpmStart);
-  c.result = io::withModelErrors(model.tree, [&] { return solveDynamic(workspace.drive, workspace.mesh, speed); });
+  if (request.portrait && (request.portraitPeriods < 1 || request.portraitPeriods > kMaxPoincarePeriods)) {
+    badArgument(names.periods, request.portraitPeriods, fieldOf(names.periods), request.portraitPeriods,
+                "out of range", "a whole number from 1 to " + std::to_string(kMaxPoincarePeriods));
+  }
+  DynamicOptions options;
+  options.poincarePeriods = request.portrait ? request.portraitPeriods : 0;
+  options.portrait = request.portrait;
+  c.result =
+      io::withModelErrors(model.tree, [&] { return solveDynamic(workspace.drive, workspace.mesh, speed, options); });
   const std::string where = "the dynamic solution at " + pointText(rpmText(speed), c.torque, system.units) + ": ";
   if (const auto problem = dynamicResultProblem(c.result)) throw NumericalFailure(where + *problem);
   if (request.strict && !c.result.settled && !c.result.undamped) {
@@ -99,69 +114,86 @@ Outputs dynamicOutputs(const io::LoadedModel& model, const fs::path& modelFile, 
   out.files = report::dynamicCsvFiles(report, folder);
   for (auto& chart : report::dynamicChartFiles(report, run.tables, plots, folder)) out.files.push_back(std::move(chart));
   out.summary = report::dynamicSummary(report);
+  if (request.portrait) {
+    const Json portrait = report::portraitJson(run.result);
+    for (const auto& [key, value] : portrait.items()) out.document[key] = value;
+    for (auto& file : report::portraitCsvFiles(run.result, model.system.units, folder)) out.files.push_back(std::move(file));
+    if (!report::drawingStopped()) {
+      const std::string sub = report::chartSubtitle(report.modelFile, model.system, run.torque);
+      for (auto& chart : report::chartFiles(report::phasePortraitChart(run.result, model.system.units, sub), folder,
+                                            "phase_portrait")) {
+        out.files.push_back(std::move(chart));
+      }
+    }
+    out.summary += report::portraitSummary(run.result, model.system.units);
+  }
   return out;
 }
 
-SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, const ProgressFn& progress,
-                  StopFlag stop) {
-  const GearSystem& system = model.system;
+SweepMode parseSweepMode(const std::string& text, const std::string& name) {
+  if (text == "survey") return SweepMode::Survey;
+  if (text == "up") return SweepMode::Up;
+  if (text == "down") return SweepMode::Down;
+  if (text == "both") return SweepMode::Both;
+  throw InputError(name + " " + text + ": " +
+                   io::problemText(fieldOf(name), text, "unknown direction", "survey, up, down or both"));
+}
+
+namespace {
+
+// The speeds of a sweep from `from` to `to` by `step` (rpm; each defaulting to the model's), with
+// the range's rules: InputError naming the argument.
+std::vector<double> checkedSpeeds(const GearSystem& system, const SweepRequest& request, std::optional<double> fromArg,
+                                  std::optional<double> toArg, std::optional<double> stepArg) {
   const ArgumentNames& names = request.names;
-  if (request.samples) checkSamples(*request.samples, system, names.samples);
-  if (request.from) positiveArgument(names.from, fieldOf(names.from), *request.from, "rpm");
-  if (request.to) positiveArgument(names.to, fieldOf(names.to), *request.to, "rpm");
   // Each end defaults to the model's; the model's own range was checked when it was read.
-  const double from = request.from.value_or(system.rpmStart);
-  const double to = request.to.value_or(system.rpmEnd);
-  const double step = request.step.value_or(system.rpmStep);
+  const double from = fromArg.value_or(system.rpmStart);
+  const double to = toArg.value_or(system.rpmEnd);
+  const double step = stepArg.value_or(system.rpmStep);
   if (to < from) {
-    if (request.to) badSpeed(names.to, to, "below the start speed", "a number ≥ " + rpmText(from));
+    if (toArg) badSpeed(names.to, to, "below the start speed", "a number ≥ " + rpmText(from));
     badSpeed(names.from, from, "above the model's end speed operating.rpm_end = " + rpmText(to),
              "a number ≤ " + rpmText(to) + ", or give " + names.to);
   }
   if (to > from && !(std::isfinite(step) && step > 0.0)) {
-    if (request.step) badSpeed(names.step, step, "not positive while the end speed is above the start", "a number > 0 rpm");
+    if (stepArg) badSpeed(names.step, step, "not positive while the end speed is above the start", "a number > 0 rpm");
     // The model's own step: it may be anything when the model holds one speed.
-    badArgument(request.to ? names.to : names.from, request.to ? to : from, "step", step,
+    badArgument(toArg ? names.to : names.from, toArg ? to : from, "step", step,
                 "the model's operating.rpm_step is not positive and " + rpmText(from) + " to " + rpmText(to) +
                     " needs one",
                 names.step + " S with S > 0 rpm");
   }
   if (io::speedCount(from, to, step) > io::kMaxSpeeds) {
-    badArgument(request.step ? names.step : names.from, request.step ? step : from, "step", step,
+    badArgument(stepArg ? names.step : names.from, stepArg ? step : from, "step", step,
                 "gives more than " + io::formatNumber(io::kMaxSpeeds) + " speeds from " + rpmText(from) + " to " +
                     rpmText(to),
                 "a step ≥ " + io::formatNumber((to - from) / io::kMaxSpeeds) + " rpm");
   }
-  SweepRun c;
-  c.rpms = io::speedRange(from, to, step);
-  c.torque = runTorque(model, request.torque, names);
-  DynamicWorkspace workspace = checkedWorkspace(model, c.torque);
-  const DriveTrain& drive = workspace.drive;
-  const DynamicMesh& mesh = workspace.mesh;
-  // Refinement adds speeds around resonance speeds between the survey's speeds and around sharp
-  // peaks (docs/sweep.md "Refinement").
-  const parallel::Ranks ranks = parallel::ranks();
-  const auto speeds = [&](int done, int total) {
-    if (progress) {
-      progress({"sweep", done, total, ranks.size > 1 ? "chunks of rank 0" : "speeds", "", done == total});
+  return io::speedRange(from, to, step);
+}
+
+// The failures of a sweep's results (NumericalFailure naming every speed whose result is not
+// finite; with --strict every speed with no orbit), its harmonics and peaks, and what it keeps of
+// the workspace.
+void finishSweep(SweepRun& c, DynamicWorkspace& workspace, const io::LoadedModel& model, const SweepRequest& request) {
+  const GearSystem& system = model.system;
+  std::string failedSpeeds, firstProblem, unsettled;
+  const auto check = [&](const std::vector<DynamicResult>& results) {
+    for (const auto& r : results) {
+      if (const auto problem = dynamicResultProblem(r)) {
+        failedSpeeds += (failedSpeeds.empty() ? "" : ", ") + io::formatNumber(r.rpm);
+        if (firstProblem.empty()) firstProblem = "at " + rpmText(r.rpm) + ": " + *problem;
+      } else if (!r.settled && !r.undamped) {
+        unsettled += (unsettled.empty() ? "" : ", ") + io::formatNumber(r.rpm) + " (" +
+                     responseName(r.response, r.orbitPeriods) + ")";
+      }
     }
   };
-  c.results = io::withModelErrors(model.tree, [&] {
-    // Under MPI the chunks across the ranks (docs/map.md "MPI"), the same results.
-    if (ranks.size > 1) return parallel::distributedSweep(drive, mesh, c.rpms, request.refine, request.threads, speeds, stop);
-    return request.refine ? refinedSweep(drive, mesh, c.rpms, request.threads, speeds, stop)
-                          : sweepDynamic(drive, mesh, c.rpms, {}, request.threads, speeds, stop);
-  });
-  c.interrupted = parallel::anyRankStopped(stop != nullptr && stop->load());
-  std::string failedSpeeds, firstProblem, unsettled;
-  for (const auto& r : c.results) {
-    if (const auto problem = dynamicResultProblem(r)) {
-      failedSpeeds += (failedSpeeds.empty() ? "" : ", ") + io::formatNumber(r.rpm);
-      if (firstProblem.empty()) firstProblem = "at " + rpmText(r.rpm) + ": " + *problem;
-    } else if (!r.settled && !r.undamped) {
-      unsettled += (unsettled.empty() ? "" : ", ") + io::formatNumber(r.rpm) + " (" +
-                   responseName(r.response, r.orbitPeriods) + ")";
-    }
+  if (c.continuation) {
+    check(c.up);
+    check(c.down);
+  } else {
+    check(c.results);
   }
   if (!failedSpeeds.empty()) {
     throw NumericalFailure("the dynamic solution failed at " + pointText(failedSpeeds + " rpm", c.torque, system.units) +
@@ -181,13 +213,117 @@ SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, con
   if (request.strict && !unsettled.empty()) {
     throw NumericalFailure("the dynamic solution found no orbit of up to " + std::to_string(kMaxOrbitPeriods) +
                            " mesh periods at " + pointText(unsettled + " rpm", c.torque, system.units) + " (" +
-                           names.strict + "; without it they are reported with their window statistics)");
+                           request.names.strict + "; without it they are reported with their window statistics)");
   }
   c.drive = std::move(workspace.drive);
   c.naturalFrequencies = c.drive.naturalFrequencies;
   c.resonanceSpeeds = resonanceSpeeds(workspace.tables.geometry, c.naturalFrequencies);
   c.tables = std::move(workspace.tables);
   c.modification = std::move(workspace.modification);
+}
+
+std::vector<DynamicResult> ascending(std::vector<DynamicResult> results) {
+  std::sort(results.begin(), results.end(), [](const DynamicResult& a, const DynamicResult& b) { return a.rpm < b.rpm; });
+  return results;
+}
+
+}  // namespace
+
+double ratioArgumentToRpm(const DriveTrain& drive, const std::string& name, double ratio, bool zeroAllowed,
+                          const ArgumentNames& names) {
+  if (!(gearPairModeFrequency(drive) > 0.0)) {
+    throw InputError(names.ratio + ": the model's drive train has no gear-pair mode to give ω_n");
+  }
+  if (!(zeroAllowed && ratio == 0.0)) positiveArgument(name, fieldOf(name), ratio, "(ω_m/ω_n)");
+  return rpmAtFrequencyRatio(drive, ratio);
+}
+
+SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, const ProgressFn& progress,
+                  StopFlag stop) {
+  const GearSystem& system = model.system;
+  const ArgumentNames& names = request.names;
+  if (request.samples) checkSamples(*request.samples, system, names.samples);
+  const char* unit = request.ratio ? "(ω_m/ω_n)" : "rpm";
+  if (request.from) positiveArgument(names.from, fieldOf(names.from), *request.from, unit);
+  if (request.to) positiveArgument(names.to, fieldOf(names.to), *request.to, unit);
+  SweepRun c;
+  // Speeds in rpm are checked before the costly workspace; ratios need its gear-pair mode.
+  if (!request.ratio) c.rpms = checkedSpeeds(system, request, request.from, request.to, request.step);
+  c.torque = runTorque(model, request.torque, names);
+  DynamicWorkspace workspace = checkedWorkspace(model, c.torque);
+  const DriveTrain& drive = workspace.drive;
+  const DynamicMesh& mesh = workspace.mesh;
+  if (request.ratio) {
+    const auto toRpm = [&](const std::string& name, const std::optional<double>& ratio, bool zeroAllowed) {
+      return ratio ? std::optional<double>(ratioArgumentToRpm(drive, name, *ratio, zeroAllowed, names)) : std::nullopt;
+    };
+    // The step is a ratio too: rpm is proportional to ω_m/ω_n.
+    c.rpms = checkedSpeeds(system, request, toRpm(names.from, request.from, false), toRpm(names.to, request.to, false),
+                           request.step && *request.step <= 0.0 ? request.step : toRpm(names.step, request.step, true));
+    c.ratioAxis = true;
+  }
+  const parallel::Ranks ranks = parallel::ranks();
+  if (request.mode != SweepMode::Survey) {
+    // Continuation (models/continuation.hpp): sequential in each direction; the two directions
+    // are independent, side by side on two threads when the request allows more than one.
+    c.continuation = true;
+    const bool up = request.mode != SweepMode::Down, down = request.mode != SweepMode::Up;
+    const int total = static_cast<int>(c.rpms.size()) * (up && down ? 2 : 1);
+    std::mutex progressMutex;
+    int doneUp = 0, doneDown = 0;
+    const auto counted = [&](int& done) {
+      return [&, total](int n, int) {
+        const std::lock_guard<std::mutex> lock(progressMutex);
+        done = n;
+        if (progress) progress({"sweep", doneUp + doneDown, total, "speeds", "", doneUp + doneDown == total});
+      };
+    };
+    const auto sweep = [&](SweepDirection direction, int& done) {
+      return io::withModelErrors(model.tree, [&] {
+        return ascending(continuationSweep(drive, mesh, c.rpms, direction, {}, counted(done), stop));
+      });
+    };
+    const unsigned threads = request.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : request.threads;
+    if (up && down && threads > 1) {
+      std::exception_ptr failure;
+      std::thread upThread([&] {
+        try {
+          c.up = sweep(SweepDirection::Up, doneUp);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      });
+      try {
+        c.down = sweep(SweepDirection::Down, doneDown);
+      } catch (...) {
+        upThread.join();
+        throw;
+      }
+      upThread.join();
+      if (failure) std::rethrow_exception(failure);
+    } else {
+      if (up) c.up = sweep(SweepDirection::Up, doneUp);
+      if (down) c.down = sweep(SweepDirection::Down, doneDown);
+    }
+    c.results = up ? c.up : c.down;
+    if (up && down) c.jumps = findHysteresis(c.up, c.down);
+  } else {
+    // Refinement adds speeds around resonance speeds between the survey's speeds and around sharp
+    // peaks (docs/sweep.md "Refinement").
+    const auto speeds = [&](int done, int total) {
+      if (progress) {
+        progress({"sweep", done, total, ranks.size > 1 ? "chunks of rank 0" : "speeds", "", done == total});
+      }
+    };
+    c.results = io::withModelErrors(model.tree, [&] {
+      // Under MPI the chunks across the ranks (docs/map.md "MPI"), the same results.
+      if (ranks.size > 1) return parallel::distributedSweep(drive, mesh, c.rpms, request.refine, request.threads, speeds, stop);
+      return request.refine ? refinedSweep(drive, mesh, c.rpms, request.threads, speeds, stop)
+                            : sweepDynamic(drive, mesh, c.rpms, {}, request.threads, speeds, stop);
+    });
+  }
+  c.interrupted = parallel::anyRankStopped(stop != nullptr && stop->load());
+  finishSweep(c, workspace, model, request);
   return c;
 }
 
@@ -198,6 +334,50 @@ optim::RobustEvaluation sweepSpread(const io::LoadedModel& model, const SweepRun
                                             samples, threads);
   });
 }
+
+Json continuationJson(const SweepRun& run) {
+  const bool up = !run.up.empty(), down = !run.down.empty();
+  Json j;
+  j["direction"] = up && down ? "both" : up ? "up" : "down";
+  j["control"] = run.ratioAxis ? "frequency_ratio" : "rpm";
+  j["gear_pair_mode_Hz"] = gearPairModeFrequency(run.drive);
+  if (up) j["up"] = report::directionJson(run.up, run.drive);
+  if (down) j["down"] = report::directionJson(run.down, run.drive);
+  j["jumps"] = report::jumpsJson(run.jumps, run.drive);
+  return j;
+}
+
+namespace {
+
+// A continuation sweep's own outputs (docs/sweep.md "--direction"): the document's "direction",
+// "control", "up", "down" and "jumps" (its top-level survey keys are `results`', the up sweep's
+// when it ran), sweep_up.csv and sweep_down.csv (the columns of sweep.csv), jumps.csv, the jump
+// lines of the summary and the chart of both directions.
+void continuationOutputs(Outputs& out, const io::LoadedModel& model, const fs::path& modelFile, const SweepRun& run,
+                         const report::PlotSelection& plots, const fs::path& folder) {
+  const GearSystem& system = model.system;
+  const bool up = !run.up.empty(), down = !run.down.empty();
+  const Json blocks = continuationJson(run);
+  for (const auto& [key, value] : blocks.items()) out.document[key] = value;
+  out.summary += report::jumpsSummary(run.jumps, run.drive, system.units, up, down);
+  for (const auto* results : {&run.up, &run.down}) {
+    if (results->empty()) continue;
+    const report::SweepReport one{modelFile.filename().string(), system, run.torque, *results, run.drive};
+    for (auto& file : report::sweepCsvFiles(one, folder)) {
+      file.path = folder / (results == &run.up ? "sweep_up.csv" : "sweep_down.csv");
+      out.files.push_back(std::move(file));
+    }
+  }
+  if (up && down) out.files.push_back(report::jumpsCsv(run.jumps, run.drive, system.units, folder));
+  if (plots.draws("dynamic_factor_speed_survey") && !report::drawingStopped()) {
+    const report::Chart chart = report::directionalSweepChart(
+        run.up, run.down, run.drive, run.ratioAxis ? report::ControlAxis::FrequencyRatio : report::ControlAxis::Speed,
+        system.units, report::chartSubtitle(modelFile.filename().string(), system, run.torque));
+    for (auto& file : report::chartFiles(chart, folder, "dte_rms_up_down")) out.files.push_back(std::move(file));
+  }
+}
+
+}  // namespace
 
 Outputs sweepOutputs(const io::LoadedModel& model, const fs::path& modelFile, const SweepRun& run,
                      const SweepRequest& request, const report::PlotSelection& plots, const Destination& destination) {
@@ -227,6 +407,10 @@ Outputs sweepOutputs(const io::LoadedModel& model, const fs::path& modelFile, co
   if (run.interrupted) {
     out.summary += "\nINTERRUPTED: " + std::to_string(run.results.size()) + " speeds completed of " +
                    std::to_string(run.rpms.size()) + " (and those added by refinement); the files hold those.\n";
+  }
+  if (run.continuation) {
+    continuationOutputs(out, model, modelFile, run, plots, folder);
+    return out;
   }
   out.files = report::sweepCsvFiles(report, folder);
   for (auto& chart : report::sweepChartFiles(report, plots, folder)) out.files.push_back(std::move(chart));

@@ -16,12 +16,25 @@
 
 namespace gearopt::analysis {
 
+// The most Poincaré samples (mesh periods) a step or a portrait records.
+inline constexpr int kMaxPoincarePeriods = 1000;
+
+// What every dynamic job starts from: the run's torque in N·m (the argument `torque`, checked as
+// static checks its own, or the model's) and the dynamic workspace at it, a failed static solution
+// a NumericalFailure.
+double runTorque(const io::LoadedModel& model, const std::optional<double>& torque, const ArgumentNames& names);
+DynamicWorkspace checkedWorkspace(const io::LoadedModel& model, double torque);
+
 struct DynamicRequest {
   std::optional<double> rpm;     // pinion speed; default operating.rpm_start
   std::optional<double> torque;  // model units; default operating.torque
   bool strict = false;           // a speed with no orbit is a numerical failure
   unsigned threads = 0;          // reported only: one speed is solved on one thread
   ArgumentNames names;
+  // --portrait: the phase portrait and the Poincaré section over `portraitPeriods` (--periods)
+  // mesh periods after the steady state (DynamicOptions::poincarePeriods, portrait).
+  bool portrait = false;
+  int portraitPeriods = 32;
 };
 
 // InputError for bad arguments; NumericalFailure for a static solution that failed, a non-finite
@@ -32,6 +45,13 @@ Outputs dynamicOutputs(const io::LoadedModel& model, const std::filesystem::path
                        const DynamicRequest& request, const report::PlotSelection& plots,
                        const Destination& destination);
 
+// How a sweep meets its speeds: each on its own (the survey, every speed from the static state or
+// its neighbour's orbit, in parallel), or by continuation upwards, downwards or both ways
+// (models/continuation.hpp: each speed from the previous one's end state, sequential).
+enum class SweepMode { Survey, Up, Down, Both };
+// "survey", "up", "down" or "both"; anything else is an InputError naming the argument `name`.
+SweepMode parseSweepMode(const std::string& text, const std::string& name);
+
 struct SweepRequest {
   std::optional<double> from, to, step;  // rpm; defaults operating.rpm_start, rpm_end, rpm_step
   std::optional<double> torque;          // model units; default operating.torque
@@ -39,10 +59,23 @@ struct SweepRequest {
   bool refine = true;                    // add speeds around resonances and sharp peaks (refinedSweep)
   std::optional<int> samples;            // the dynamic factor's spread over a fitted covariance's samples
   report::SurveyFactor factor = report::SurveyFactor::Manual;  // which dynamic factor the chart shows
+  SweepMode mode = SweepMode::Survey;    // --direction
+  // --ratio: from, to and step are the frequency ratio ω_m/ω_n, ω_n the gear-pair mode (the drive
+  // train's mode whose strain energy sits most in the mesh); the defaults stay the model's speeds.
+  bool ratio = false;
   unsigned threads = 0;                  // per process; 0 = all CPUs
   ArgumentNames names;
 };
 
+// A ratio argument ω_m/ω_n (--ratio; `name` the argument) as the pinion speed (rpm) at which the
+// mesh frequency is that multiple of the drive train's gear-pair mode. InputError when it is not a
+// number > 0 (0 allowed with `zeroAllowed`) or the drive train has no gear-pair mode.
+double ratioArgumentToRpm(const DriveTrain& drive, const std::string& name, double ratio, bool zeroAllowed,
+                          const ArgumentNames& names);
+
+// A continuation sweep (request.mode Up, Down or Both) solves its speeds in order, one direction
+// on one thread (Both: the two directions side by side when threads allow), every MPI rank alike,
+// and finds the jumps between the directions (findHysteresis); refinement does not apply.
 // A speed survey on request.threads, and across the MPI ranks of a launcher (every rank gets the
 // results). `progress` after each speed (each chunk of rank 0 under MPI); `stop` ends it with the
 // completed speeds. InputError for a bad range (io/speed_range's rule, at most io::kMaxSpeeds
@@ -55,6 +88,10 @@ SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, con
 // (checked as checkSamples), an unsettled speed valued by its window statistics.
 optim::RobustEvaluation sweepSpread(const io::LoadedModel& model, const SweepRun& run, int samples,
                                     const std::string& name, unsigned threads = 0);
+
+// A continuation sweep's keys of the sweep document: "direction", "control", "gear_pair_mode_Hz",
+// "up" and/or "down", "jumps" (docs/contract.md `sweep`).
+Json continuationJson(const SweepRun& run);
 
 // With "interrupted" and, of a sweep that ran to its end, "samples"; a sweep stopped before its
 // first speed has nothing to report (null document, a message).

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "models/continuation.hpp"
 #include "models/dynamic_analysis.hpp"
 #include "models/gear_system.hpp"
 #include "models/modification.hpp"
@@ -50,6 +51,25 @@ struct SweepRun {
   // by mode and harmonic (models/peak_attribution.hpp).
   std::vector<MeshHarmonic> harmonics;
   std::vector<PeakAttribution> peaks;
+  // A continuation sweep (--direction): each direction's results in ascending speed (`results`
+  // is the up sweep's, or the down sweep's when only that ran), and where they differ.
+  bool continuation = false;
+  bool ratioAxis = false;  // the speeds were asked as ω_m/ω_n of the gear-pair mode
+  std::vector<DynamicResult> up, down;
+  std::vector<HysteresisBand> jumps;
+};
+
+// A bifurcation diagram (src/analysis/bifurcation.hpp): the steps of one continuation sweep, each
+// with its Poincaré samples.
+struct BifurcationRun {
+  double torque = 0.0;             // N·m
+  std::vector<double> rpms;        // the asked steps, ascending speed
+  SweepDirection direction = SweepDirection::Up;
+  bool ratioAxis = false;          // the steps were asked as ω_m/ω_n of the gear-pair mode
+  int poincarePeriods = 0;         // samples per step
+  std::vector<DynamicResult> steps;  // in the order solved; the completed ones when interrupted
+  bool interrupted = false;
+  DriveTrain drive;
 };
 
 }  // namespace gearopt::analysis

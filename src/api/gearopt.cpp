@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "src/analysis/bifurcation.hpp"
 #include "src/analysis/comparison.hpp"
 #include "src/analysis/dynamic.hpp"
 #include "src/analysis/fit_profile.hpp"
@@ -209,6 +210,8 @@ SweepRun runSweep(const Model& model, const SweepRange& range, std::optional<dou
   request.strict = settings.strict;
   request.refine = settings.refine;
   request.threads = settings.threads;
+  request.mode = analysis::parseSweepMode(settings.direction, kNames.direction);
+  request.ratio = settings.ratio;
   request.names = kNames;
   return analysis::runSweep(loadedOf(model), request, counted(progress), stop);
 }
@@ -223,7 +226,34 @@ Document sweepDocument(const Model& model, const SweepRun& run) {
   Document json = report::sweepJson(report::SweepReport{fileNameOf(model), model.system(), run.torque, run.results, run.drive,
                                                              report::SurveyFactor::Manual, &run.harmonics, &run.peaks});
   json["interrupted"] = run.interrupted;
+  if (run.continuation) {
+    const Document blocks = analysis::continuationJson(run);
+    for (const auto& [key, value] : blocks.items()) json[key] = value;
+  }
   return json;
+}
+
+// ---- The bifurcation diagram (issue 22) -------------------------------------------------------
+
+BifurcationRun runBifurcation(const Model& model, const BifurcationSettings& settings, std::optional<double> torque,
+                              const SweepProgress& progress, StopFlag stop) {
+  analysis::BifurcationRequest request;
+  request.from = settings.from;
+  request.to = settings.to;
+  request.points = settings.points;
+  request.periods = settings.periods;
+  request.direction = analysis::parseDirection(settings.direction, kNames.direction);
+  request.ratio = settings.ratio;
+  request.torque = torque;
+  request.names = kNames;
+  request.names.from = "start";  // rpm or a ratio
+  request.names.to = "end";
+  return analysis::runBifurcation(loadedOf(model), request, counted(progress), stop);
+}
+
+Document bifurcationDocument(const Model& model, const BifurcationRun& run) {
+  if (run.steps.empty()) return Document();
+  return analysis::bifurcationDocument(loadedOf(model), fileNameOf(model), run);
 }
 
 // ---- Studies ------------------------------------------------------------------------------------

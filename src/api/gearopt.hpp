@@ -149,6 +149,10 @@ struct SweepSettings {
   bool strict = false;   // --strict: any speed with no orbit is a NumericalFailure
   bool refine = true;    // false = --no-refine: no speeds added around resonances and sharp peaks
   unsigned threads = 0;  // --threads N; 0 = all CPUs (results do not depend on it)
+  // --direction: "survey" (every speed on its own), or a continuation sweep "up", "down" or
+  // "both" (the document gains "up"/"down" and "jumps"); another text is an InputError.
+  std::string direction = "survey";
+  bool ratio = false;  // --ratio: the range is ω_m/ω_n of the gear-pair mode
 };
 
 // `gearopt sweep MODEL [--from R1 --to R2 --step S] [--torque T] [--strict] [--no-refine]`,
@@ -162,6 +166,27 @@ Document sweepDocument(const Model& model, const SweepRun& run);
 // `sweep --samples N`: the document's "samples" section, the dynamic factor at each asked speed
 // over N draws of the model's fitted covariance (as staticSamples).
 Document sweepSamples(const Model& model, const SweepRun& run, int samples, unsigned threads = 0);
+
+// ---- The bifurcation diagram (issue 22) -------------------------------------------------------
+
+using BifurcationRun = analysis::BifurcationRun;
+
+struct BifurcationSettings {
+  std::optional<double> from, to;  // rpm, or ω_m/ω_n with `ratio`; defaults operating.rpm_start, rpm_end
+  int points = 50;                 // steps, evenly spaced
+  int periods = 32;                // Poincaré samples per step
+  std::string direction = "up";    // "up" or "down" (another text: InputError)
+  bool ratio = false;              // from and to are ω_m/ω_n of the gear-pair mode
+};
+
+// `gearopt bifurcation MODEL`: the continuation sweep with the Poincaré section of every step,
+// sequential (each step from the previous one's end state), the command line's computation
+// (analysis::runBifurcation). `progress` after each step; `stop` ends it with the completed steps.
+BifurcationRun runBifurcation(const Model& model, const BifurcationSettings& settings = {},
+                              std::optional<double> torque = {}, const SweepProgress& progress = {},
+                              StopFlag stop = nullptr);
+// bifurcation.json's document with "interrupted"; null when interrupted before its first step.
+Document bifurcationDocument(const Model& model, const BifurcationRun& run);
 
 // ---- Studies ----------------------------------------------------------------------------------
 

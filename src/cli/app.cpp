@@ -26,7 +26,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
   const std::vector<Command> commands = {staticCommand(app),   harrisCommand(app),     dynamicCommand(app),
                                          sweepCommand(app),    convertCommand(app),    optimiseCommand(app),
                                          fitProfileCommand(app), reportCommand(app),   mapCommand(app),
-                                         exploreCommand(app)};
+                                         exploreCommand(app),    bifurcationCommand(app)};
   // Paths and values reach the JSON: an argument that is not UTF-8 is refused before anything runs.
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg(argv[i]);

@@ -10,6 +10,7 @@ Command staticCommand(CLI::App& app);
 Command harrisCommand(CLI::App& app);
 Command dynamicCommand(CLI::App& app);
 Command sweepCommand(CLI::App& app);
+Command bifurcationCommand(CLI::App& app);
 Command convertCommand(CLI::App& app);
 Command optimiseCommand(CLI::App& app);
 Command fitProfileCommand(CLI::App& app);

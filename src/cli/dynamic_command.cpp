@@ -24,6 +24,7 @@ struct SweepOptions {
   analysis::SweepRequest request;
   std::string factor = "manual";    // --factor manual|applied
   std::optional<unsigned> threads;  // --threads N
+  std::string direction = "survey";  // --direction survey|up|down|both
 };
 
 }  // namespace
@@ -41,6 +42,12 @@ Command dynamicCommand(CLI::App& app) {
   command->add_flag("--strict", o->request.strict,
                     "Exit with 3 (writing nothing) when the motion reaches no orbit of up to 8 mesh periods; without it "
                     "such a speed is reported with its window statistics, flagged");
+  command->add_flag("--portrait", o->request.portrait,
+                    "Also write the phase portrait (DTE against its rate) and the Poincaré section (the DTE once per "
+                    "mesh period) after the steady state: portrait.csv, poincare.csv, the phase_portrait chart");
+  command->add_option("--periods", o->request.portraitPeriods, "With --portrait: the mesh periods recorded (default 32)")
+      ->type_name("N")
+      ->check(strictNumber());
   return {command, [o](Face& face) {
             o->request.threads = face.threads;
             return runModelCommand(face, "dynamic", o->model, false, [&](const ModelJob& job) {
@@ -60,6 +67,14 @@ Command sweepCommand(CLI::App& app) {
   command->add_option("--from", r.from, "First pinion speed (rpm); default operating.rpm_start")->type_name("R1")->check(strictNumber());
   command->add_option("--to", r.to, "Last pinion speed (rpm); default operating.rpm_end")->type_name("R2")->check(strictNumber());
   command->add_option("--step", r.step, "Speed increment (rpm); default operating.rpm_step")->type_name("S")->check(strictNumber());
+  command->add_option("--direction", o->direction,
+                      "survey (default: every speed solved on its own, in parallel), or a continuation sweep, each "
+                      "speed from the previous one's end state: up, down or both (both directions, and the jumps "
+                      "between them: sweep_up.csv, sweep_down.csv, jumps.csv, dte_rms_up_down chart)")
+      ->type_name("survey|up|down|both");
+  command->add_flag("--ratio", r.ratio,
+                    "--from, --to and --step are frequency ratios ω_m/ω_n (mesh frequency over the gear-pair mode, "
+                    "the drive train's mode whose strain energy sits most in the mesh) instead of rpm");
   command->add_option("--torque", r.torque, kTorqueHelp)->check(strictNumber());
   command->add_option("--samples", r.samples,
                       "For a model with a fitted covariance (fit-profile --write-model): the dynamic factor's spread "
@@ -79,6 +94,7 @@ Command sweepCommand(CLI::App& app) {
   return {command, [o](Face& face) {
             o->request.threads = o->threads.value_or(face.threads);
             o->request.factor = report::parseSurveyFactor(o->factor, "--factor");
+            o->request.mode = analysis::parseSweepMode(o->direction, "--direction");
             return runModelCommand(face, "sweep", o->model, true, [&](const ModelJob& job) {
               const analysis::SweepRun run = analysis::runSweep(job.model, o->request, job.progress, job.stop);
               return analysis::sweepOutputs(job.model, o->model.model, run, o->request, job.plots, job.destination);

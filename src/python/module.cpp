@@ -314,14 +314,15 @@ PYBIND11_MODULE(gearopt, m) {
       .def(
           "sweep",
           [](const api::Model& model, std::optional<double> from, std::optional<double> to, std::optional<double> step,
-             std::optional<double> torque, bool strict, bool refine, std::optional<int> samples) {
+             std::optional<double> torque, bool strict, bool refine, std::optional<int> samples,
+             const std::string& direction, bool ratio) {
             const auto start = std::chrono::steady_clock::now();
             bool interrupted = false;
             api::Document json = watched(
                 [&](api::StopFlag stop) {
                   const api::SweepRun run =
                       api::runSweep(model, {from, to, step}, torque, countedMarker(), stop,
-                                    api::SweepSettings{strict, refine, gThreads});
+                                    api::SweepSettings{strict, refine, gThreads, direction, ratio});
                   api::Document doc = api::sweepDocument(model, run);
                   // As the command line: the spread only of a sweep that ran to its end.
                   if (samples && !run.interrupted) doc["samples"] = api::sweepSamples(model, run, *samples, gThreads);
@@ -334,13 +335,41 @@ PYBIND11_MODULE(gearopt, m) {
           },
           py::arg("from_rpm") = py::none(), py::arg("to_rpm") = py::none(), py::arg("step") = py::none(),
           py::arg("torque") = py::none(), py::arg("strict") = false, py::arg("refine") = true,
-          py::arg("samples") = py::none(),
+          py::arg("samples") = py::none(), py::arg("direction") = "survey", py::arg("ratio") = false,
           "Speed survey (`gearopt sweep`), speeds in rpm (defaults: the model's), in parallel, refined around "
           "resonances and sharp peaks (refine=False is --no-refine; added speeds have 'refined' True). Speeds with no "
           "orbit are flagged ('settled', 'response', 'unsettled_rpm'); strict=True (--strict) raises "
           "NumericalFailure instead. samples=N (--samples N) adds 'samples': the dynamic factor at each asked speed "
           "over N draws of a fitted model's covariance. Ctrl-C stops it: gearopt.Interrupted is raised with the "
-          "completed speeds as its `result`.")
+          "completed speeds as its `result`. direction='up', 'down' or 'both' (--direction) solves the speeds by "
+          "continuation, each from the previous one's end state, and adds 'up'/'down' and 'jumps'; ratio=True "
+          "(--ratio) takes from_rpm, to_rpm and step as ω_m/ω_n of the gear-pair mode.")
+      // ---- The bifurcation diagram (issue 22) ----
+      .def(
+          "bifurcation",
+          [](const api::Model& model, std::optional<double> start, std::optional<double> end, int points, int periods,
+             const std::string& direction, bool ratio, std::optional<double> torque) {
+            const auto begun = std::chrono::steady_clock::now();
+            bool interrupted = false;
+            api::Document json = watched(
+                [&](api::StopFlag stop) {
+                  return api::bifurcationDocument(
+                      model, api::runBifurcation(model, {start, end, points, periods, direction, ratio}, torque,
+                                                 countedMarker(), stop));
+                },
+                interrupted);
+            if (json.is_null()) raiseInterrupted("interrupted before the first step was complete", py::none());
+            const std::string message =
+                "interrupted: " + std::to_string(json["steps"]["rpm"].size()) + " steps completed";
+            return delivered(std::move(json), begun, interrupted, message);
+          },
+          py::arg("start") = py::none(), py::arg("end") = py::none(), py::arg("points") = 50, py::arg("periods") = 32,
+          py::arg("direction") = "up", py::arg("ratio") = false, py::arg("torque") = py::none(),
+          "Bifurcation diagram (`gearopt bifurcation`): a continuation sweep from start to end (rpm, or ω_m/ω_n of "
+          "the gear-pair mode with ratio=True; defaults: the model's speeds) in `points` steps, up or down, each "
+          "step's DTE sampled once per mesh period for `periods` periods after the transient ('steps', 'samples'). "
+          "Sequential: each step starts from the previous one's end state. Ctrl-C stops it: gearopt.Interrupted is "
+          "raised with the completed steps as its `result`.")
       .def("__repr__", [](const api::Model& model) {
         return "<gearopt.Model " + model.source() + (model.system().name.empty() ? "" : ": " + model.system().name) +
                ">";

@@ -59,6 +59,81 @@ Json jumpsJson(const std::vector<HysteresisBand>& bands, const DriveTrain& drive
   return list;
 }
 
+Json directionJson(const std::vector<DynamicResult>& results, const DriveTrain& drive) {
+  Json j;
+  std::vector<double> rpm, ratio, rms, ptp, factor, meshFactor, load, lossFraction;
+  std::vector<std::string> response;
+  std::vector<bool> loss, settled;
+  for (const DynamicResult& r : results) {
+    rpm.push_back(r.rpm);
+    ratio.push_back(ratioOf(drive, r.rpm));
+    rms.push_back(r.dteRms);
+    ptp.push_back(r.dtePtp);
+    factor.push_back(r.dynamicFactor);
+    meshFactor.push_back(r.dynamicMeshTorqueFactor);
+    load.push_back(r.maxDynamicLoad);
+    loss.push_back(r.contactLoss);
+    lossFraction.push_back(r.contactLossFraction);
+    settled.push_back(r.settled);
+    response.push_back(responseName(r.response, r.orbitPeriods));
+  }
+  j["rpm"] = rpm;
+  j["frequency_ratio"] = ratio;
+  j["dte_rms_m"] = rms;
+  j["dte_ptp_m"] = ptp;
+  j["dynamic_factor"] = factor;
+  j["dynamic_mesh_torque_factor"] = meshFactor;
+  j["max_dynamic_load_N"] = load;
+  j["contact_loss"] = loss;
+  j["contact_loss_fraction"] = lossFraction;
+  j["settled"] = settled;
+  j["response"] = response;
+  return j;
+}
+
+OutputFile jumpsCsv(const std::vector<HysteresisBand>& bands, const DriveTrain& drive, UnitSystem units,
+                    const std::filesystem::path& folder) {
+  const io::UnitSet u = io::fileUnits(units);
+  const std::string l(u.deviation.suffix);
+  const auto n = [](double v) { return io::formatNumber(v); };
+  CsvTable table({"band", "rpm", "frequency_ratio", "up_dte_rms_" + l, "down_dte_rms_" + l, "up_response",
+                  "down_response"});
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const HysteresisBand& band = bands[b];
+    for (std::size_t i = 0; i < band.rpm.size(); ++i) {
+      table.addCells({std::to_string(b), n(band.rpm[i]), n(ratioOf(drive, band.rpm[i])),
+                      n(u.deviation.fromSI(band.upDteRms[i])), n(u.deviation.fromSI(band.downDteRms[i])),
+                      band.upResponse[i], band.downResponse[i]});
+    }
+  }
+  return {folder / "jumps.csv", table.text()};
+}
+
+std::string jumpsSummary(const std::vector<HysteresisBand>& bands, const DriveTrain& drive, UnitSystem units, bool up,
+                         bool down) {
+  const io::UnitSet u = io::summaryUnits(units);
+  std::string text = "\n  continuation sweep (each speed from the previous one's end state), speed " +
+                     std::string(up && down ? "up and down" : up ? "up" : "down") + "; gear-pair mode " +
+                     io::withUnit(gearPairModeFrequency(drive), "Hz") + "\n";
+  if (!(up && down)) return text;
+  if (bands.empty()) return text + "  jumps: none (the two directions reach the same motions)\n";
+  text += "  jumps (speeds where the two directions reach different motions):\n";
+  for (const HysteresisBand& b : bands) {
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < b.rpm.size(); ++i) {
+      if (b.rpm[i] == b.largestDifferenceRpm) at = i;
+    }
+    text += "    " + io::significant(b.fromRpm, 6) + "–" + io::significant(b.toRpm, 6) + " rpm (ω_m/ω_n " +
+            io::significant(ratioOf(drive, b.fromRpm), 4) + "–" + io::significant(ratioOf(drive, b.toRpm), 4) +
+            "), " + std::to_string(b.rpm.size()) + (b.rpm.size() == 1 ? " speed" : " speeds") +
+            "; most apart at " + io::significant(b.largestDifferenceRpm, 6) + " rpm: RMS DTE up " +
+            io::withUnit(u.deviation.fromSI(b.upDteRms[at]), u.deviation.label, 4) + " (" + b.upResponse[at] +
+            "), down " + io::withUnit(u.deviation.fromSI(b.downDteRms[at]), u.deviation.label, 4) + " (" +
+            b.downResponse[at] + ")\n";
+  }
+  return text;
+}
+
 Chart directionalSweepChart(const std::vector<DynamicResult>& up, const std::vector<DynamicResult>& down,
                             const DriveTrain& drive, ControlAxis axis, UnitSystem units, const std::string& subtitle) {
   const io::UnitSet u = io::summaryUnits(units);
@@ -175,7 +250,7 @@ Chart bifurcationChart(const BifurcationReport& report, const std::string& subti
   c.title = "Bifurcation diagram: DTE once per mesh period, speed " + directionText(report.direction);
   c.subtitle = subtitle;
   c.x = controlAxis(report.axis);
-  c.y = {"Dynamic transmission error at the Poincaré section", std::string(u.deviation.label), {}, {}, false};
+  c.y = {"DTE once per mesh period", std::string(u.deviation.label), {}, {}, false};
   // One series per kind of motion, so the legend tells period-1 from period-k and clouds.
   std::map<int, Series> byKind;  // key: 1, 2 (period-k, k ≥ 2), 0 (aperiodic)
   for (const DynamicResult& r : report.steps) {
@@ -187,7 +262,7 @@ Chart bifurcationChart(const BifurcationReport& report, const std::string& subti
     }
   }
   const std::map<int, std::pair<const char*, int>> labels = {
-      {1, {"period-1", 0}}, {2, {"period-k (k ≥ 2)", 1}}, {0, {"aperiodic (quasi-periodic or chaotic)", 2}}};
+      {1, {"period-1", 0}}, {2, {"period-k (k ≥ 2)", 1}}, {0, {"aperiodic", 2}}};
   for (auto& [kind, s] : byKind) {
     if (s.x.empty()) continue;
     s.label = labels.at(kind).first;
@@ -259,6 +334,18 @@ std::vector<OutputFile> portraitCsvFiles(const DynamicResult& r, UnitSystem unit
     section.addCells({std::to_string(i), n(u.deviation.fromSI(r.poincareDte[i])), n(u.deviation.fromSI(r.poincareDteRate[i]))});
   }
   return {{folder / "portrait.csv", portrait.text()}, {folder / "poincare.csv", section.text()}};
+}
+
+std::string portraitSummary(const DynamicResult& r, UnitSystem units) {
+  const io::UnitSet u = io::summaryUnits(units);
+  std::string text = "\n  phase portrait over " + std::to_string(r.poincareDte.size()) +
+                     " mesh periods; Poincaré section: " + poincareResponseName(r.poincarePeriod) + "\n";
+  if (!r.portraitDte.empty()) {
+    const auto [lo, hi] = std::minmax_element(r.portraitDte.begin(), r.portraitDte.end());
+    text += "  DTE from " + io::withUnit(u.deviation.fromSI(*lo), u.deviation.label, 4) + " to " +
+            io::withUnit(u.deviation.fromSI(*hi), u.deviation.label, 4) + "\n";
+  }
+  return text;
 }
 
 Json portraitJson(const DynamicResult& r) {

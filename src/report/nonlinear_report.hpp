@@ -25,6 +25,16 @@ std::vector<double> frequencyRatios(const DriveTrain& drive, const std::vector<D
 // `jumps`: one object per hysteresis band (docs/sweep.md).
 nlohmann::ordered_json jumpsJson(const std::vector<HysteresisBand>& bands, const DriveTrain& drive);
 
+// A continuation sweep's `up` or `down` block: its speeds (ascending), their ratios and the
+// measures a nonlinear study compares (docs/sweep.md "--direction").
+nlohmann::ordered_json directionJson(const std::vector<DynamicResult>& results, const DriveTrain& drive);
+// jumps.csv: one row per speed of each hysteresis band, model units.
+OutputFile jumpsCsv(const std::vector<HysteresisBand>& bands, const DriveTrain& drive, UnitSystem units,
+                    const std::filesystem::path& folder);
+// The summary's lines on the directions and their jumps.
+std::string jumpsSummary(const std::vector<HysteresisBand>& bands, const DriveTrain& drive, UnitSystem units,
+                         bool up, bool down);
+
 // The sweep chart of both directions: RMS DTE against speed or ratio, the up sweep solid with
 // circles, the down sweep dashed with triangles (docs/charts.md).
 Chart directionalSweepChart(const std::vector<DynamicResult>& up, const std::vector<DynamicResult>& down,
@@ -55,6 +65,8 @@ Chart phasePortraitChart(const DynamicResult& result, UnitSystem units, const st
 // portrait.csv (one row per mesh position of each period) and poincare.csv (one row per period).
 std::vector<OutputFile> portraitCsvFiles(const DynamicResult& result, UnitSystem units,
                                          const std::filesystem::path& folder);
+// The summary's lines on the portrait: the periods, the section's motion, the DTE's range.
+std::string portraitSummary(const DynamicResult& result, UnitSystem units);
 // "portrait": {...} and "poincare": {...} for the dynamic document.
 nlohmann::ordered_json portraitJson(const DynamicResult& result);
 

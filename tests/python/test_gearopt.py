@@ -463,3 +463,39 @@ def test_helical_keys_load_convert_and_are_refused_by_the_spur_analyses():
         model.static()
     with pytest.raises(gearopt.InputError, match=r"<dict>: helical\.helix_angle_deg = 95: out of range"):
         gearopt.load({**TEST1, "helical": {"helix_angle_deg": 95}})
+
+
+# ---- The nonlinear-dynamics view (issue 22) ----------------------------------------------------
+
+def test_continuation_sweep_both_ways_is_the_command_lines(scratch):
+    """sweep(direction='both', ratio=True) is `sweep --direction both --ratio`, jumps included."""
+    model = gearopt.load(GEARS / "KB-50-50-gear-pair.yaml", set=["operating.mesh_damping_ratio=0.02"])
+    expected = cli("sweep", GEARS / "KB-50-50-gear-pair.yaml", "--set", "operating.mesh_damping_ratio=0.02",
+                   "--direction", "both", "--ratio", "--from", 0.8, "--to", 1.0, "--step", 0.05,
+                   "--out", "sweep", cwd=scratch)
+    sweep = model.sweep(0.8, 1.0, 0.05, direction="both", ratio=True)
+    assert_same(without_run(sweep), without_run(expected))
+    assert sweep["direction"] == "both"
+    assert len(sweep["up"]["rpm"]) == 5 and len(sweep["down"]["rpm"]) == 5
+    # The up sweep's jump lies between 0.95 and 0.96 (the models' test): on this grid 0.85-0.95
+    # differ, where the down sweep is still on the large motion.
+    assert len(sweep["jumps"]) == 1
+    with pytest.raises(gearopt.InputError, match="direction"):
+        model.sweep(direction="sideways")
+
+
+def test_bifurcation_is_the_command_lines(scratch):
+    model = gearopt.load(GEARS / "KB-50-50-gear-pair.yaml")
+    expected = cli("bifurcation", GEARS / "KB-50-50-gear-pair.yaml", "--ratio", "--from", 0.4, "--to", 0.6,
+                   "--points", 3, "--periods", 8, "--out", "bifurcation", cwd=scratch)
+    diagram = model.bifurcation(0.4, 0.6, points=3, periods=8, ratio=True)
+    assert_same(without_run(diagram), without_run(expected))
+    assert diagram["interrupted"] is False
+    # A period-1 step gives one value: its 8 samples equal to the orbit's tolerance.
+    for step, period in enumerate(diagram["steps"]["poincare_period"]):
+        samples = diagram["samples"]["dte_m"][diagram["samples"]["step"] == step]
+        assert len(samples) == 8
+        if period == 1:
+            assert np.ptp(samples) <= 1e-5 * np.max(np.abs(samples))
+    with pytest.raises(gearopt.InputError, match="direction"):
+        model.bifurcation(direction="both")
