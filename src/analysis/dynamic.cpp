@@ -271,10 +271,10 @@ SweepRun runSweep(const io::LoadedModel& model, const SweepRequest& request, con
     const int total = static_cast<int>(c.rpms.size()) * (up && down ? 2 : 1);
     std::mutex progressMutex;
     int doneUp = 0, doneDown = 0;
-    const auto counted = [&](int& done) {
-      return [&, total](int n, int) {
+    const auto counted = [&](int& doneOfDirection) {
+      return [&, total, done = &doneOfDirection](int n, int) {
         const std::lock_guard<std::mutex> lock(progressMutex);
-        done = n;
+        *done = n;
         if (progress) progress({"sweep", doneUp + doneDown, total, "speeds", "", doneUp + doneDown == total});
       };
     };

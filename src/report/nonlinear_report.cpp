@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <type_traits>
 
 #include "src/io/numbers.hpp"
 #include "src/report/csv.hpp"
@@ -60,34 +61,24 @@ Json jumpsJson(const std::vector<HysteresisBand>& bands, const DriveTrain& drive
 }
 
 Json directionJson(const std::vector<DynamicResult>& results, const DriveTrain& drive) {
+  const auto series = [&](auto field) {
+    std::vector<std::decay_t<decltype(field(results.front()))>> values;
+    for (const DynamicResult& r : results) values.push_back(field(r));
+    return values;
+  };
   Json j;
-  std::vector<double> rpm, ratio, rms, ptp, factor, meshFactor, load, lossFraction;
-  std::vector<std::string> response;
-  std::vector<bool> loss, settled;
-  for (const DynamicResult& r : results) {
-    rpm.push_back(r.rpm);
-    ratio.push_back(ratioOf(drive, r.rpm));
-    rms.push_back(r.dteRms);
-    ptp.push_back(r.dtePtp);
-    factor.push_back(r.dynamicFactor);
-    meshFactor.push_back(r.dynamicMeshTorqueFactor);
-    load.push_back(r.maxDynamicLoad);
-    loss.push_back(r.contactLoss);
-    lossFraction.push_back(r.contactLossFraction);
-    settled.push_back(r.settled);
-    response.push_back(responseName(r.response, r.orbitPeriods));
-  }
-  j["rpm"] = rpm;
-  j["frequency_ratio"] = ratio;
-  j["dte_rms_m"] = rms;
-  j["dte_ptp_m"] = ptp;
-  j["dynamic_factor"] = factor;
-  j["dynamic_mesh_torque_factor"] = meshFactor;
-  j["max_dynamic_load_N"] = load;
-  j["contact_loss"] = loss;
-  j["contact_loss_fraction"] = lossFraction;
-  j["settled"] = settled;
-  j["response"] = response;
+  if (results.empty()) return j;
+  j["rpm"] = series([](const DynamicResult& r) { return r.rpm; });
+  j["frequency_ratio"] = series([&](const DynamicResult& r) { return ratioOf(drive, r.rpm); });
+  j["dte_rms_m"] = series([](const DynamicResult& r) { return r.dteRms; });
+  j["dte_ptp_m"] = series([](const DynamicResult& r) { return r.dtePtp; });
+  j["dynamic_factor"] = series([](const DynamicResult& r) { return r.dynamicFactor; });
+  j["dynamic_mesh_torque_factor"] = series([](const DynamicResult& r) { return r.dynamicMeshTorqueFactor; });
+  j["max_dynamic_load_N"] = series([](const DynamicResult& r) { return r.maxDynamicLoad; });
+  j["contact_loss"] = series([](const DynamicResult& r) { return r.contactLoss; });
+  j["contact_loss_fraction"] = series([](const DynamicResult& r) { return r.contactLossFraction; });
+  j["settled"] = series([](const DynamicResult& r) { return r.settled; });
+  j["response"] = series([](const DynamicResult& r) { return responseName(r.response, r.orbitPeriods); });
   return j;
 }
 

@@ -188,7 +188,9 @@ TEST_F(NonlinearCli, BifurcationSamplesAreTheModelsPoincareSections) {
     const DynamicResult& m = steps[static_cast<std::size_t>(step[k])];
     EXPECT_EQ(dte[k], m.poincareDte[k % 32]);  // the same solution, the same bits
     // Period 1: one value (to the orbit's tolerance, 1e-5 of the static deflection).
-    if (step[k] == 0) EXPECT_NEAR(dte[k], dte[0], 1e-5 * deflection);
+    if (step[k] == 0) {
+      EXPECT_NEAR(dte[k], dte[0], 1e-5 * deflection);
+    }
   }
   EXPECT_NE(dte[32], dte[33]);  // period 2: alternating values
   EXPECT_NEAR(dte[32], dte[34], 1e-5 * deflection);
