@@ -120,7 +120,7 @@ Outputs bifurcationOutputs(const io::LoadedModel& model, const fs::path& modelFi
                    std::to_string(run.rpms.size()) + "; the files hold those.\n";
   }
   out.files = report::bifurcationCsvFiles(report, folder);
-  if (!report::drawingStopped()) {
+  if (request.chart && !report::drawingStopped()) {
     const std::string sub = report::chartSubtitle(report.modelFile, system, run.torque);
     for (auto& file : report::chartFiles(report::bifurcationChart(report, sub), folder, "bifurcation")) {
       out.files.push_back(std::move(file));

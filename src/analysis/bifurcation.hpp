@@ -22,6 +22,7 @@ struct BifurcationRequest {
   bool ratio = false;              // from and to are ω_m/ω_n of the gear-pair mode
   std::optional<double> torque;    // model units; default operating.torque
   unsigned threads = 0;            // reported only: continuation runs on one thread
+  bool chart = true;               // draw the diagram (not with --plots none)
   ArgumentNames names;
 };
 

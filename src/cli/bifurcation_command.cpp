@@ -25,7 +25,7 @@ Command bifurcationCommand(CLI::App& app) {
       "bifurcation", "Bifurcation diagram: the DTE once per mesh period (Poincaré section) at each step of a "
                      "continuation sweep from --from to --to (each step from the previous one's end state; sequential, "
                      "one thread)");
-  addModelOptions(command, o->model, false);
+  addModelOptions(command, o->model, true);
   analysis::BifurcationRequest& r = o->request;
   command->add_option("--from", r.from, "First pinion speed (rpm, or ω_m/ω_n with --ratio); default operating.rpm_start")
       ->type_name("X1")
@@ -49,6 +49,7 @@ Command bifurcationCommand(CLI::App& app) {
       ->check(strictNumber());
   return {command, [o](Face& face) {
             o->request.threads = face.threads;
+            o->request.chart = o->model.plots != "none";  // --plots none: the CSV and JSON only
             o->request.direction = analysis::parseDirection(o->direction, "--direction");
             return runModelCommand(face, "bifurcation", o->model, true, [&](const ModelJob& job) {
               const analysis::BifurcationRun run = analysis::runBifurcation(job.model, o->request, job.progress, job.stop);
