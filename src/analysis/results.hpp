@@ -3,22 +3,40 @@
 // plain values, SI, physics types only — installed with the package as <gearopt/analysis/results.hpp>.
 #pragma once
 
+#include <optional>
 #include <vector>
 
+#include "models/bevel_mesh.hpp"
 #include "models/dynamic_analysis.hpp"
 #include "models/gear_system.hpp"
+#include "models/helical_static.hpp"
 #include "models/modification.hpp"
 #include "models/peak_attribution.hpp"
 #include "models/static_analysis.hpp"
 
 namespace gearopt::analysis {
 
+// A sliced model's static solution: a helical (or lead-modified, misaligned, topographic) face
+// as N thin transverse slices (models/helical_static.hpp), or a straight bevel pair on its
+// Tredgold slices (models/bevel_mesh.hpp).
+struct HelicalStaticRun {
+  HelicalFace face;
+  HelicalStaticResult result;
+};
+struct BevelStaticRun {
+  BevelMesh mesh;
+  BevelStaticResult result;
+};
+
 struct StaticRun {
   double torque = 0.0;  // N·m
+  // A spur model's (empty for a sliced model: helical or bevel below holds its solution).
   MeshTables tables;
   Modification modification;  // resolved at the torque
   StaticResult result;
-  std::vector<double> naturalFrequencies;  // Hz, with the mean mesh stiffness
+  std::vector<double> naturalFrequencies;  // Hz, with the mean mesh stiffness (spur models)
+  std::optional<HelicalStaticRun> helical;  // the model's face is not a plain spur face
+  std::optional<BevelStaticRun> bevel;      // the model is a straight bevel pair
 };
 
 struct HarrisRun {

@@ -8,6 +8,7 @@
 #include "src/io/units.hpp"
 #include "src/report/build_info.hpp"
 #include "src/report/harris_report.hpp"
+#include "src/report/helical_report.hpp"
 #include "src/report/static_report.hpp"
 #include "src/study/fitted_spread.hpp"
 
@@ -22,7 +23,63 @@ void requireSound(const StaticResult& result, const std::string& context) {
   if (const auto problem = staticResultProblem(result)) throw NumericalFailure(*problem + " " + context);
 }
 
+void requireSound(const SlicedStaticResult& result, const std::string& context) {
+  if (!result.converged) {
+    throw NumericalFailure("the sliced static solution did not converge (" + std::to_string(result.maxIterations) +
+                           " contact iterations) " + context);
+  }
+  for (const auto& [values, what] : {std::pair{&result.ste, "static transmission error"},
+                                     std::pair{&result.meshStiffness, "mesh stiffness"}}) {
+    if (const auto problem = nonFinite(*values, what)) throw NumericalFailure(*problem + " " + context);
+  }
+  for (const SliceStaticResult& slice : result.slices) {
+    if (const auto problem = nonFinite(slice.lineLoad, "line load")) throw NumericalFailure(*problem + " " + context);
+  }
+}
+
+// The run's torque: the request's (checked positive) or the model's. A sliced model's torque is
+// checked for plausibility by the model's own tables (each slice's share) when they are built.
+double sliceRunTorque(const io::LoadedModel& model, const StaticRequest& request) {
+  if (request.samples) {
+    throw InputError(request.names.samples + " " + std::to_string(*request.samples) +
+                     ": the spread over a fitted covariance is for spur models; this model is solved as slices");
+  }
+  return request.torque ? torqueArgument(request.names.torque, *request.torque, model.system.units) : model.system.torque;
+}
+
+StaticRun runBevelStatic(const io::LoadedModel& model, const StaticRequest& request) {
+  const GearSystem& system = model.system;
+  StaticRun c;
+  c.torque = sliceRunTorque(model, request);
+  BevelStaticRun b;
+  SliceTableCache cache;  // equal slices built once; the mesh keeps its tables
+  b.mesh = io::withModelErrors(model.tree, [&] { return buildBevelMesh(system, cache); });
+  b.result = io::withModelErrors(model.tree, [&] { return solveBevelStatic(b.mesh, bevelModifications(system, b.mesh), c.torque); });
+  requireSound(b.result.sliced, torqueText(c.torque, system.units));
+  c.bevel = std::move(b);
+  return c;
+}
+
 }  // namespace
+
+StaticRun runHelicalStatic(const io::LoadedModel& model, const StaticRequest& request) {
+  const GearSystem& system = model.system;
+  StaticRun c;
+  c.torque = sliceRunTorque(model, request);
+  HelicalStaticRun h;
+  h.face = io::withModelErrors(model.tree, [&] { return buildHelicalFace(system, faceSliceCount(system)); });
+  h.result = io::withModelErrors(model.tree, [&] {
+    return solveHelicalStatic(h.face, helicalFaceDesign(system, h.face, resolveModelProfile(h.face, c.torque)), c.torque);
+  });
+  requireSound(h.result.sliced, torqueText(c.torque, system.units));
+  c.helical = std::move(h);
+  return c;
+}
+
+Json slicedStaticJson(const std::string& modelFile, const GearSystem& system, const StaticRun& run) {
+  if (run.bevel) return report::bevelStaticJson({modelFile, system, run.bevel->mesh, run.bevel->result});
+  return report::helicalStaticJson({modelFile, system, run.helical->face, run.helical->result});
+}
 
 fs::path modelFolder(const fs::path& modelFile, const std::string& job, const Destination& destination) {
   if (!destination.folder.empty()) return destination.folder;
@@ -41,6 +98,8 @@ Json modelRunJson(const fs::path& modelFile, const fs::path& folder, const Desti
 
 StaticRun runStatic(const io::LoadedModel& model, const StaticRequest& request) {
   const GearSystem& system = model.system;
+  if (system.bevel.active()) return runBevelStatic(model, request);
+  if (!system.face.spur()) return runHelicalStatic(model, request);
   if (request.samples) checkSamples(*request.samples, system, request.names.samples);
   const std::string& name = request.names.torque;
   StaticRun c;
@@ -67,6 +126,25 @@ optim::RobustEvaluation staticSpread(const io::LoadedModel& model, const StaticR
 Outputs staticOutputs(const io::LoadedModel& model, const fs::path& modelFile, const StaticRun& run,
                       const StaticRequest& request, const report::PlotSelection& plots, const Destination& destination) {
   const GearSystem& system = model.system;
+  if (run.helical || run.bevel) {
+    const fs::path folder = modelFolder(modelFile, "static", destination);
+    const std::string file = modelFile.filename().string();
+    Outputs out;
+    out.document = slicedStaticJson(file, system, run);
+    out.document["run"] = modelRunJson(modelFile, folder, destination, request.threads);
+    if (run.bevel) {
+      const report::BevelStaticReport report{file, system, run.bevel->mesh, run.bevel->result};
+      out.summary = report::bevelStaticSummary(report);
+      out.files = report::bevelStaticCsvFiles(report, folder);
+      for (auto& chart : report::bevelStaticChartFiles(report, plots, folder)) out.files.push_back(std::move(chart));
+    } else {
+      const report::HelicalStaticReport report{file, system, run.helical->face, run.helical->result};
+      out.summary = report::helicalStaticSummary(report);
+      out.files = report::helicalStaticCsvFiles(report, folder);
+      for (auto& chart : report::helicalStaticChartFiles(report, plots, folder)) out.files.push_back(std::move(chart));
+    }
+    return out;
+  }
   // A shaper-cut model is compared with the same gears hobbed (geometry.csv, tooth_profile),
   // unless the hob cannot cut them (a tip round too large for the rack, ...).
   std::vector<ToothGeometry> hobReference;

@@ -23,7 +23,19 @@ struct StaticRequest {
 
 // At the request's torque (checked: positive, a deflection a real pair could carry) or the model's.
 // InputError for bad arguments or an impossible model; NumericalFailure for an unsound solution.
+// A spur model fills tables, modification, result and naturalFrequencies; a model whose face is
+// not a plain spur face (a helix, lead modifications, misalignment, a topography) is solved as
+// thin slices (runHelicalStatic), a straight bevel pair on its Tredgold slices (run.bevel).
 StaticRun runStatic(const io::LoadedModel& model, const StaticRequest& request);
+
+// The face of `model` as mesh.slices thin slices (models/helical_static.hpp), whatever the face:
+// run.helical. runStatic's route for helical, lead-modified or misaligned models; for a plain spur
+// face it is the slice model of the spur pair (N slices of b/N: the spur's solution to round-off).
+// --samples is refused (the fitted covariance's spread is a spur-model study).
+StaticRun runHelicalStatic(const io::LoadedModel& model, const StaticRequest& request);
+
+// The JSON document of a sliced run (run.helical or run.bevel), without "run".
+Json slicedStaticJson(const std::string& modelFile, const GearSystem& system, const StaticRun& run);
 
 // The PTP STE at the run's torque over `samples` draws of the model's fitted covariance (checked
 // as checkSamples); a failing draw is a NumericalFailure naming it.

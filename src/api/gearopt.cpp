@@ -173,6 +173,8 @@ Document staticSamples(const Model& model, const StaticRun& run, int samples, un
 }
 
 Document staticDocument(const Model& model, const StaticRun& run) {
+  // A sliced model (helical face, bevel pair): its own document (docs/contract.md "Sliced models").
+  if (run.helical || run.bevel) return analysis::slicedStaticJson(fileNameOf(model), model.system(), run);
   // The document does not use the hobbed comparison teeth (geometry.csv and the chart do).
   const std::vector<ToothGeometry> noHobReference;
   return report::staticJson({fileNameOf(model), model.system(), run.tables, run.modification, run.result,

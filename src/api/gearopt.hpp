@@ -118,7 +118,9 @@ StaticRun runStatic(const Model& model, std::optional<double> torque = {});
 // draws of the model's fitted covariance (InputError when the model has none, or N is outside
 // 1–100000).
 Document staticSamples(const Model& model, const StaticRun& run, int samples, unsigned threads = 0);
-// Its JSON document (CONTRACT.md `static` and the README's additions); no "run" section.
+// Its JSON document (CONTRACT.md `static` and the README's additions); no "run" section. For a
+// sliced model (run.helical: a helical, lead-modified or misaligned face; run.bevel: a straight
+// bevel pair) the sliced document of docs/contract.md "Sliced models".
 Document staticDocument(const Model& model, const StaticRun& run);
 
 // `gearopt harris MODEL --torques T1,T2,…` (model units). `stop` ends it between torques with the

@@ -450,7 +450,8 @@ def test_optimise_returns_the_robust_designs_and_the_pareto_front(scratch):
 
 def test_helical_keys_load_convert_and_are_refused_by_the_spur_analyses():
     # The face-width keys (docs/helical.md) load from a file, a dict and --set, reach the SI
-    # document, and an analysis of one spur mesh refuses them with the key, never drops them.
+    # document, and an analysis of one spur mesh (dynamic) refuses them with the key, never drops
+    # them (static solves them as slices: test_static_of_sliced_models).
     model = gearopt.load(GEARS / "HELICAL-1.yaml", set={"lead_modification.pinion.crowning": 8,
                                                        "mesh.misalignment": 15})
     face = model.system()["face"]
@@ -460,6 +461,32 @@ def test_helical_keys_load_convert_and_are_refused_by_the_spur_analyses():
     assert face["lead_modification"]["pinion"]["crowning_m"] == pytest.approx(8e-6, rel=1e-15)
     assert "face" not in gearopt.load(GEARS / "SI-27-35.yaml").system()
     with pytest.raises(gearopt.InputError, match=r"HELICAL-1\.yaml:\d+: helical\.helix_angle_deg = 20"):
-        model.static()
+        model.dynamic()
     with pytest.raises(gearopt.InputError, match=r"<dict>: helical\.helix_angle_deg = 95: out of range"):
         gearopt.load({**TEST1, "helical": {"helix_angle_deg": 95}})
+
+
+def test_static_of_sliced_models():
+    # `static` on a helical face and a bevel pair (docs/helical.md, docs/bevel.md): the command
+    # line's document, computed by the same analysis function.
+    misaligned = gearopt.load(GEARS / "HELICAL-1.yaml", set={"mesh.misalignment": 15, "mesh.slices": 12})
+    helical = misaligned.static()
+    assert helical["face"] == "sliced" and helical["slices"] == 12
+    loads = helical["line_load_N_per_m"]
+    assert len(loads) == helical["mesh_positions"] and all(len(row) == 12 for row in loads)
+    # The line loads over the face carry T / r_b1 at every position (the solve's balance, to
+    # rounding of 12-term sums).
+    normal = helical["torque_Nm"] / helical["reference_radius_m"]
+    for row in loads:
+        assert sum(w * b for w, b in zip(row, helical["slice_width_m"])) == pytest.approx(normal, rel=1e-11)
+    # Misaligned (f_ma > 0 gathers the load at end I, y < 0): K_Hβ well above 1, at that end.
+    assert helical["face_load_factor"] > 1.5
+    assert helical["face_load_factor_position_m"] < 0
+    # The torque argument in the model's units (N·m): the STE grows with the load.
+    assert misaligned.static(torque=300)["ste_ptp_m"] != helical["ste_ptp_m"]
+    bevel = gearopt.load(GEARS / "BEVEL-32-32.yaml").static()
+    assert bevel["face"] == "bevel"
+    shares = [s["load_share"] for s in bevel["slices"]]
+    assert len(shares) == 3 and sum(shares) == pytest.approx(1.0, abs=1e-12)  # one torque balance
+    # Heel first: the heel slice (largest cone distance) carries the most.
+    assert shares[0] > shares[1] > shares[2]
