@@ -37,13 +37,15 @@ void requireSound(const SlicedStaticResult& result, const std::string& context) 
   }
 }
 
+std::string slicedSamplesProblem(const std::string& name, int samples) {
+  return name + " " + std::to_string(samples) +
+         ": the spread over a fitted covariance is for spur models; this model is solved as slices";
+}
+
 // The run's torque: the request's (checked positive) or the model's. A sliced model's torque is
 // checked for plausibility by the model's own tables (each slice's share) when they are built.
 double sliceRunTorque(const io::LoadedModel& model, const StaticRequest& request) {
-  if (request.samples) {
-    throw InputError(request.names.samples + " " + std::to_string(*request.samples) +
-                     ": the spread over a fitted covariance is for spur models; this model is solved as slices");
-  }
+  if (request.samples) throw InputError(slicedSamplesProblem(request.names.samples, *request.samples));
   return request.torque ? torqueArgument(request.names.torque, *request.torque, model.system.units) : model.system.torque;
 }
 
@@ -118,6 +120,7 @@ StaticRun runStatic(const io::LoadedModel& model, const StaticRequest& request) 
 
 optim::RobustEvaluation staticSpread(const io::LoadedModel& model, const StaticRun& run, int samples,
                                      const std::string& name, unsigned threads) {
+  if (run.helical || run.bevel) throw InputError(slicedSamplesProblem(name, samples));
   return sampledSpread(model, samples, name, [&] {
     return study::fittedSteSpread(model.system, run.tables, run.modification, run.torque, samples, threads);
   });

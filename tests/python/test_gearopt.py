@@ -469,13 +469,16 @@ def test_helical_keys_load_convert_and_are_refused_by_the_spur_analyses():
 def test_static_of_sliced_models():
     # `static` on a helical face and a bevel pair (docs/helical.md, docs/bevel.md): the command
     # line's document, computed by the same analysis function.
-    misaligned = gearopt.load(GEARS / "HELICAL-1.yaml", set={"mesh.misalignment": 15, "mesh.slices": 12})
+    # Without contact extension every load's arm is r_b1 (see the C++ test
+    # SlicedStaticCli.LineLoadsCarryTheTransmittedLoadAtEveryPosition).
+    misaligned = gearopt.load(GEARS / "HELICAL-1.yaml", set={"mesh.misalignment": 15, "mesh.slices": 12,
+                                                            "solution.contact_extension": "false"})
     helical = misaligned.static()
     assert helical["face"] == "sliced" and helical["slices"] == 12
     loads = helical["line_load_N_per_m"]
     assert len(loads) == helical["mesh_positions"] and all(len(row) == 12 for row in loads)
     # The line loads over the face carry T / r_b1 at every position (the solve's balance, to
-    # rounding of 12-term sums).
+    # rounding of 12-term sums; 1e-11 is far below any physics).
     normal = helical["torque_Nm"] / helical["reference_radius_m"]
     for row in loads:
         assert sum(w * b for w, b in zip(row, helical["slice_width_m"])) == pytest.approx(normal, rel=1e-11)

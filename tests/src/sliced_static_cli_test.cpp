@@ -5,6 +5,7 @@
 // FILE:LINE and nothing written. Every child has a hard time limit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -86,9 +87,13 @@ TEST(SlicedStaticCli, HelicalOneIsTheModelsSolution) {
 
 TEST(SlicedStaticCli, LineLoadsCarryTheTransmittedLoadAtEveryPosition) {
   ScratchDir dir;
-  // Misaligned and crowned: a far from uniform face, K_Hβ well above 1.
+  // Misaligned and crowned: a far from uniform face, K_Hβ well above 1. Without contact extension
+  // every contact is on the line of action, each load's arm r_b1, so the loads themselves sum to
+  // T/r_b1 (with it, contact beyond the tip has a shorter arm and the balance is of moments: the
+  // loads then sum up to 4.7e-4 above T/r_b1 for this model, measured).
   const json j = runStatic(dir, {casePath("HELICAL-1.yaml").string(), "--plots", "none", "--set",
-                                 "mesh.misalignment=15", "--set", "lead_modification.pinion.crowning=8"});
+                                 "mesh.misalignment=15", "--set", "lead_modification.pinion.crowning=8", "--set",
+                                 "solution.contact_extension=false"});
   ASSERT_FALSE(j.is_null());
   EXPECT_GT(j.at("face_load_factor").get<double>(), 1.3);
   double worst = 0.0;
@@ -100,8 +105,8 @@ TEST(SlicedStaticCli, LineLoadsCarryTheTransmittedLoadAtEveryPosition) {
     ASSERT_EQ(loads[k].size(), widths.size());
     double total = 0.0;
     for (std::size_t n = 0; n < widths.size(); ++n) total += loads[k][n] * widths[n];
-    // The slices' loads balance T/r_b1 in the solve (no friction in HELICAL-1: every arm is the
-    // base radius); 48-term sums of round-trip doubles: ~1e-14, 1e-11 is far below any physics.
+    // The slices' loads balance T/r_b1 in the solve (no friction, no contact extension: every arm
+    // is the base radius); 48-term sums of round-trip doubles: ~1e-15, 1e-11 is far below any physics.
     EXPECT_LE(relative(total, normalLoad), 1e-11) << "position " << k;
     worst = std::max(worst, relative(total, normalLoad));
   }
@@ -191,21 +196,37 @@ TEST(SlicedStaticCli, LineLoadContourIsWritten) {
   EXPECT_GT(svg.size(), 20000u);  // the shades' paths
 }
 
-// A copy of HELICAL-1 with line `prefix…` replaced; runs static on it: exit 2, FILE:LINE, nothing written.
-void expectRefused(const std::string& prefix, const std::string& replacement, const std::string& message) {
+// Runs static on `text` as bad.yaml: exit 2, `message` (FILE:LINE, key, value), nothing written.
+void expectRefused(const std::string& text, const std::string& message) {
   ScratchDir dir;
-  testing::writeFile(dir / "bad.yaml", testing::replaceLine(readFile(casePath("HELICAL-1.yaml")), prefix, replacement));
+  testing::writeFile(dir / "bad.yaml", text);
   const testing::ChildResult r = runChild({"static", "bad.yaml", "--out", "out", "--quiet"}, dir.path(), limited());
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// HELICAL-1 with the first line starting with `prefix` replaced.
+std::string helicalWith(const std::string& prefix, const std::string& replacement) {
+  return testing::replaceLine(readFile(casePath("HELICAL-1.yaml")), prefix, replacement);
+}
+
 TEST(SlicedStaticCli, BadSlicedInputIsExitTwoWithFileAndLine) {
-  expectRefused("  helix_angle_deg:", "  helix_angle_deg: 95", "bad.yaml:16: helical.helix_angle_deg = 95");
-  expectRefused("  face_width:", "  face_width: 30\n  slices: 0", "bad.yaml:32: mesh.slices = 0");
-  // An overlap that leaves the mesh without contact: ε_γ < 1 is the model's, named at its key.
-  expectRefused("  face_width:", "  face_width: 0.5", "bad.yaml:");
+  expectRefused(helicalWith("  helix_angle_deg:", "  helix_angle_deg: 95"), "bad.yaml:16: helical.helix_angle_deg = 95");
+  expectRefused(helicalWith("  face_width:", "  face_width: 30\n  slices: 0"), "bad.yaml:32: mesh.slices = 0");
+  // A crowning that takes more than the whole tooth (normal tooth thickness 4.71 mm), at its line.
+  const std::string helical = readFile(casePath("HELICAL-1.yaml"));
+  const auto lines = std::count(helical.begin(), helical.end(), '\n');
+  expectRefused(helical + "lead_modification:\n  pinion:\n    crowning: 5000\n",
+                "bad.yaml:" + std::to_string(lines + 3) + ": lead_modification.pinion.crowning = 5000");
+  // --samples is a spur study: refused before any output, not ignored.
+  ScratchDir dir;
+  const testing::ChildResult r =
+      runChild({"static", casePath("HELICAL-1.yaml").string(), "--samples", "5", "--out", "out", "--quiet"}, dir.path(),
+               limited());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--samples 5: the spread over a fitted covariance is for spur models"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 }  // namespace
