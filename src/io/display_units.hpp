@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "models/gear_system.hpp"
 
@@ -15,6 +16,13 @@ struct Unit {
   std::string_view suffix;  // for CSV headers: "in", "lbin", "N_per_m"
   double perSI = 1.0;       // value in this unit = SI value × perSI
   double fromSI(double si) const { return si * perSI; }
+  // Each SI value in this unit.
+  std::vector<double> fromSI(const std::vector<double>& si) const {
+    std::vector<double> out;
+    out.reserve(si.size());
+    for (const double v : si) out.push_back(fromSI(v));
+    return out;
+  }
   double toSI(double value) const { return value / perSI; }
 };
 

@@ -17,13 +17,6 @@ namespace {
 
 const io::SummaryColumns kColumns{34, 19};
 
-std::vector<double> scaled(const std::vector<double>& values, const io::Unit& unit) {
-  std::vector<double> out;
-  out.reserve(values.size());
-  for (const double v : values) out.push_back(unit.fromSI(v));
-  return out;
-}
-
 Axis axis(std::string label, std::string unit) {
   Axis a;
   a.label = std::move(label);
@@ -56,7 +49,7 @@ Chart steChart(const std::string& subtitle, const std::string& rollLabel, const 
   c.subtitle = subtitle + ", PTP " + io::significant(deviation.fromSI(ptp), 4) + " " + std::string(deviation.label);
   c.x = axis(rollLabel, "deg");
   c.y = axis("Static transmission error", std::string(deviation.label));
-  for (const auto& [label, values] : curves) c.series.push_back({label, degrees(rollRad), scaled(values, deviation), {}});
+  for (const auto& [label, values] : curves) c.series.push_back({label, degrees(rollRad), deviation.fromSI(values), {}});
   // The total dashed over the slices (a bevel's total at the heel radius is the heel slice's).
   if (curves.size() > 1) c.series.front().style.line = LineStyle::Dashed;
   c.legend = curves.size() > 1;
@@ -207,7 +200,7 @@ MapChartData lineLoadMap(const HelicalStaticReport& r) {
   d.yAxis = axis("Face position y", std::string(u.length.label));
   d.zAxis = axis("Line load", std::string(u.stiffness.label));
   d.x = degrees(s.rollAngle);
-  d.y = scaled(s.facePosition, u.length);
+  d.y = u.length.fromSI(s.facePosition);
   d.z.resize(d.x.size() * d.y.size());
   for (std::size_t k = 0; k < d.x.size(); ++k) {
     for (std::size_t j = 0; j < d.y.size(); ++j) d.z[k * d.y.size() + j] = u.stiffness.fromSI(x.slices[j].lineLoad[k]);

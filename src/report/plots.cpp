@@ -41,13 +41,6 @@ SeriesStyle dashed() {
   return s;
 }
 
-std::vector<double> scaled(const std::vector<double>& si, const io::Unit& unit) {
-  std::vector<double> out;
-  out.reserve(si.size());
-  for (const double v : si) out.push_back(unit.fromSI(v));
-  return out;
-}
-
 // One tooth pair through its engagement: the per-pair arrays stitched in order of s (pair P−1 at
 // the lowest s enters first, pair 0 leaves last), on the pinion roll angle s / R_b1 (deg). The
 // path spans the cells where the pair carries load (any of `loads`, [pair * positions + k]), with
@@ -297,7 +290,7 @@ Chart staticTransmissionErrorChart(const StaticResult& r, UnitSystem units, cons
   c.subtitle = subtitle + ", PTP " + io::significant(u.deviation.fromSI(r.stePtp), 4) + " " + std::string(u.deviation.label);
   c.x = rollAxis();
   c.y = valueAxis("Static transmission error", u.deviation.label);
-  c.series.push_back(series("STE", degrees(r.rollAngle), scaled(r.ste, u.deviation)));
+  c.series.push_back(series("STE", degrees(r.rollAngle), u.deviation.fromSI(r.ste)));
   return c;
 }
 
@@ -327,7 +320,7 @@ Chart staticToothStiffnessChart(const MeshTables& t, const StaticResult& r, Unit
   c.x = rollAxis();
   c.y = valueAxis("Stiffness along the line of action", u.stiffness.label, true);
   c.series.push_back(series("one tooth pair", path.roll, along(path, r.pairStiffness, u.stiffness)));
-  c.series.push_back(series("mesh (all pairs)", degrees(r.rollAngle), scaled(r.meshStiffness, u.stiffness), dashed()));
+  c.series.push_back(series("mesh (all pairs)", degrees(r.rollAngle), u.stiffness.fromSI(r.meshStiffness), dashed()));
   return c;
 }
 
@@ -351,8 +344,8 @@ Chart dynamicTransmissionErrorChart(const DynamicResult& r, UnitSystem units, co
   c.subtitle = subtitle;
   c.x = rollAxis();
   c.y = valueAxis("Transmission error", u.deviation.label);
-  c.series.push_back(series("dynamic (DTE)", degrees(r.rollAngle), scaled(r.dte, u.deviation)));
-  c.series.push_back(series("static (STE)", degrees(r.rollAngle), scaled(r.ste, u.deviation), dashed()));
+  c.series.push_back(series("dynamic (DTE)", degrees(r.rollAngle), u.deviation.fromSI(r.dte)));
+  c.series.push_back(series("static (STE)", degrees(r.rollAngle), u.deviation.fromSI(r.ste), dashed()));
   return c;
 }
 
@@ -400,8 +393,8 @@ Chart frictionTorqueChart(const DynamicResult& r, UnitSystem units, const std::s
   c.subtitle = subtitle;
   c.x = rollAxis();
   c.y = valueAxis("Friction torque", u.torque.label);
-  c.series.push_back(series("on the pinion", degrees(r.rollAngle), scaled(r.frictionTorquePinion, u.torque)));
-  c.series.push_back(series("on the gear", degrees(r.rollAngle), scaled(r.frictionTorqueGear, u.torque), dashed()));
+  c.series.push_back(series("on the pinion", degrees(r.rollAngle), u.torque.fromSI(r.frictionTorquePinion)));
+  c.series.push_back(series("on the gear", degrees(r.rollAngle), u.torque.fromSI(r.frictionTorqueGear), dashed()));
   return c;
 }
 
@@ -505,7 +498,7 @@ Chart steFamilyChart(const std::vector<StaticResult>& results, UnitSystem units,
     SeriesStyle style;
     style.line = kStyles[(i / kSeriesColours.size()) % kStyles.size()];  // colours first, then dashes
     c.series.push_back(series(io::significant(u.torque.fromSI(results[i].torque), 6) + " " + std::string(u.torque.label),
-                              degrees(results[i].rollAngle), scaled(results[i].ste, u.deviation), style));
+                              degrees(results[i].rollAngle), u.deviation.fromSI(results[i].ste), style));
   }
   return c;
 }
