@@ -576,7 +576,7 @@ Outputs comparisonOutputs(const ComparisonResult& result, const Destination& des
   std::string exploreNote;
   const auto explorePage = explorer::reportPage(s.model.tree, s.model.system, s.modelPath, explore,
                                                 s.report.surveySpeeds.empty() ? s.speeds : s.report.surveySpeeds,
-                                                exploreNote);
+                                                r.studyFile, exploreNote);
 
   Json json = report::comparisonJson(r);
   json["interrupted"] = false;  // a signal while the page is drawn: the face marks it

@@ -10,6 +10,7 @@
 #include "src/analysis/bifurcation.hpp"
 #include "src/analysis/dynamic.hpp"
 #include "src/analysis/static.hpp"
+#include "src/explorer/explore.hpp"
 #include "src/io/system_builder.hpp"
 #include "src/io/units.hpp"
 #include "src/io/yaml_reader.hpp"
@@ -423,6 +424,18 @@ Outputs slicedComparisonOutputs(const SlicedComparison& c, const Destination& de
       }
     }
   }
+  // The relief explorer beside the report, each design loaded as its written model holds it, when
+  // this build has it (src/explorer).
+  std::vector<explorer::PageDesign> explore;
+  for (const SlicedReportDesign& d : c.designs) {
+    explore.push_back(explorer::modelDesign(d.title, d.model->tree, d.model->system));
+  }
+  std::string exploreNote;
+  const auto explorePage = explorer::reportPage(s.model.tree, s.model.system, s.modelPath, explore,
+                                                s.report.surveySpeeds.empty() ? s.speeds : s.report.surveySpeeds,
+                                                r.studyFile, exploreNote);
+  if (explorePage) files.push_back({folder / "explore.html", *explorePage});
+  r.explorePage = explorePage.has_value();
   r.seconds = secondsSince(destination.start);
   std::vector<report::OutputFile> pages = report::slicedComparisonFiles(r, folder);
   std::move(pages.begin(), pages.end(), std::back_inserter(files));
@@ -441,10 +454,11 @@ Outputs slicedComparisonOutputs(const SlicedComparison& c, const Destination& de
   run["report_md"] = absolutePath(folder / "report.md");
   addJsonPath(run, destination);
   json["run"] = run;
+  json["run"]["explore_html"] = explorePage ? Json(absolutePath(folder / "explore.html")) : Json(nullptr);
   files.push_back({folder / "summary.json", json.dump(2) + "\n"});
   out.document = std::move(json);
   out.files = std::move(files);
-  out.summary = report::slicedComparisonSummary(r, folder);
+  out.summary = report::slicedComparisonSummary(r, folder) + exploreNote + "\n";
   return out;
 }
 

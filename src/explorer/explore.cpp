@@ -54,6 +54,21 @@ std::string readIfThere(const fs::path& file) {
   return text.str();
 }
 
+// The designs of a sliced report's summary.json ({"designs": [{"title", "model_file"}, ...]},
+// docs/report.md "Sliced models"): each design's model beside it, read back, as the report's page
+// loads it (modelDesign).
+std::vector<PageDesign> slicedReportDesigns(const std::string& text, const fs::path& summary) {
+  std::vector<PageDesign> designs;
+  const auto j = nlohmann::ordered_json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.contains("designs") || !j["designs"].is_array()) return designs;
+  for (const auto& e : j["designs"]) {
+    if (!e.contains("model_file") || !e["model_file"].is_string()) continue;
+    const io::LoadedModel model = io::loadModel(summary.parent_path() / e["model_file"].get<std::string>(), {});
+    designs.push_back(modelDesign(e.value("title", e["model_file"].get<std::string>()), model.tree, model.system));
+  }
+  return designs;
+}
+
 }  // namespace
 
 bool isStudyFile(const fs::path& file) {
@@ -80,6 +95,16 @@ PageDesign reportDesign(const std::string& title, const Modification& modificati
       d.relief[g] = PageRelief{"none", "start_roll_deg", 0.0, 0.0};
     } else if (const auto* tip = std::get_if<TipRelief>(&dev)) {
       d.relief[g] = rollAngleRelief(units, optim::shapeName(tip->shape), tip->startRoll, tip->amount);
+    } else if (const auto* profile = std::get_if<ProfileRelief>(&dev)) {
+      // Tip and root relief (a study designing root relief): the root's start and amount as
+      // study::designModelYaml writes them.
+      PageRelief r = rollAngleRelief(units, optim::shapeName(profile->tip.shape), profile->tip.startRoll,
+                                     profile->tip.amount);
+      if (profile->root.amount > 0.0) {
+        r.rootStart = profile->root.startRoll * kDegPerRad;
+        r.rootAmount = profile->root.amount / io::siFactor(io::Quantity::Deviation, units);
+      }
+      d.relief[g] = r;
     }  // a digitised or fitted flank: the model's own
   }
   return d;
@@ -127,7 +152,7 @@ std::vector<PageDesign> summaryDesigns(const std::string& text, const GearSystem
 
 std::optional<std::string> reportPage(const io::ModelTree& tree, const GearSystem& system, const fs::path& modelFile,
                                       const std::vector<PageDesign>& designs, const std::vector<double>& speeds,
-                                      std::string& note) {
+                                      const std::string& studyFile, std::string& note) {
   fs::path assets;
   try {
     assets = explorerAssets();
@@ -139,7 +164,8 @@ std::optional<std::string> reportPage(const io::ModelTree& tree, const GearSyste
   for (std::size_t i = 0; i < designs.size(); ++i) {
     titles += (i == 0 ? "" : i + 1 == designs.size() ? " and " : ", ") + designs[i].title;
   }
-  const std::string origin = "The report's designs are loaded (report.html beside this page): " + titles +
+  const std::string origin = "The report's designs are loaded (the report of study " + studyFile +
+                             ", report.html beside this page): " + titles +
                              ". Choose one under Design; the sliders start from the model's relief.";
   note = "explore.html: the relief explorer with these designs, beside report.html";
   return explorerPage({tree, system, titleOf(system, modelFile), modelFile.stem().string(), origin, designs,
@@ -161,6 +187,7 @@ ExplorePage explorePage(const fs::path& input, const io::LoadOptions& load, cons
     std::vector<PageDesign> designs;
     if (const std::string text = readIfThere(summary); !text.empty()) {
       designs = summaryDesigns(text, system, summary.string());
+      if (designs.empty()) designs = slicedReportDesigns(text, summary);
       page.designsFrom = summary.string();
     }
     for (const auto& d : designs) page.designs.push_back(d.title);

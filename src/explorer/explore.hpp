@@ -45,11 +45,13 @@ std::vector<PageDesign> summaryDesigns(const std::string& summaryJson, const Gea
 PageDesign reportDesign(const std::string& title, const Modification& modification, UnitSystem units);
 
 // The report's page (explore.html beside report.html) with the report's designs loaded, for the
-// model of `modelFile`, its survey spanning `speeds` (rpm; the model's band when empty); nullopt when this build has no explorer,
+// model of `modelFile`, its survey spanning `speeds` (rpm; the model's band when empty), the page
+// naming the report's study (`studyFile`, its file name); nullopt when this build has no explorer,
 // with `note` saying so, so that the report itself does not depend on it.
 std::optional<std::string> reportPage(const io::ModelTree& tree, const GearSystem& system,
                                       const std::filesystem::path& modelFile, const std::vector<PageDesign>& designs,
-                                      const std::vector<double>& speeds, std::string& note);
+                                      const std::vector<double>& speeds, const std::string& studyFile,
+                                      std::string& note);
 
 // The speed band a model's page opens with: rpm_start to rpm_end when the model gives a range, else half to
 // one and a half times rpm_start.

@@ -62,7 +62,12 @@ std::string scriptJson(const Json& j) {
 
 Json reliefJson(const std::optional<PageRelief>& r) {
   if (!r) return nullptr;
-  return {{"type", r->type}, {"start_key", r->startKey}, {"start", r->start}, {"amount", r->amount}};
+  return {{"type", r->type},
+          {"start_key", r->startKey},
+          {"start", r->start},
+          {"amount", r->amount},
+          {"root_start", r->rootStart},
+          {"root_amount", r->rootAmount}};
 }
 
 // The model's own modification of one gear: its slider values when it is a tip relief the sliders
@@ -89,6 +94,9 @@ std::optional<PageRelief> modelRelief(const io::ModelTree& tree, const GearSyste
     r.start = 100.0;
   }
   r.amount = io::parseReal(tree.text(prefix + "amount")).value_or(0.0);
+  // Root relief: its start only with an amount (as the model reader takes them).
+  r.rootAmount = io::parseReal(tree.text(prefix + "root_amount")).value_or(0.0);
+  if (r.rootAmount > 0.0) r.rootStart = io::parseReal(tree.text(prefix + "root_start_roll_deg")).value_or(0.0);
   return r;
 }
 
@@ -156,6 +164,16 @@ PageRelief rollAngleRelief(UnitSystem units, std::string_view shape, double star
           amount / io::siFactor(io::Quantity::Deviation, units)};
 }
 
+PageDesign modelDesign(const std::string& title, const io::ModelTree& tree, const GearSystem& system) {
+  PageDesign d;
+  d.title = title;
+  for (int g = 0; g < 2; ++g) d.relief[static_cast<std::size_t>(g)] = modelRelief(tree, system, g);
+  if (slicedFace(system)) {
+    for (const char* key : kLeadKeys) d.lead.emplace_back(key, io::parseReal(tree.text(key)).value_or(0.0));
+  }
+  return d;
+}
+
 std::string explorerPage(const PageInputs& in, const fs::path& assets) {
   const auto [baseYaml, ownBlocks] = modelYaml(in.tree, in.system, in.title);
   Json data;
@@ -193,7 +211,10 @@ std::string explorerPage(const PageInputs& in, const fs::path& assets) {
   data["lead"] = lead;
   Json designs = Json::array();
   for (const PageDesign& d : in.designs) {
-    designs.push_back({{"title", d.title}, {"relief", {reliefJson(d.relief[0]), reliefJson(d.relief[1])}}});
+    Json dl = Json::object();
+    for (const auto& [key, value] : d.lead) dl[key] = value;
+    designs.push_back(
+        {{"title", d.title}, {"relief", {reliefJson(d.relief[0]), reliefJson(d.relief[1])}}, {"lead", dl}});
   }
   data["designs"] = designs;
 

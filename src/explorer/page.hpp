@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/gear_system.hpp"
@@ -36,13 +37,26 @@ struct PageRelief {
   std::string startKey;  // start_roll_deg, start_diameter, start_percent, start_length
   double start = 0.0;
   double amount = 0.0;
+  // Root relief of the same shape (the model's root_start_roll_deg, deg, and root_amount, its
+  // deviation unit); rootAmount 0 = none.
+  double rootStart = 0.0;
+  double rootAmount = 0.0;
 };
 
-// A design the page can load: each gear's relief, or the model's own (nullopt).
+// A design the page can load: each gear's relief, or the model's own (nullopt); for a face of
+// thin slices the lead keys the page's lead sliders set (lead_modification.pinion.crowning, …,
+// mesh.misalignment: the model's keys, values in its units), a key not listed the model's own.
 struct PageDesign {
   std::string title;
   std::array<std::optional<PageRelief>, 2> relief;
+  std::vector<std::pair<std::string, double>> lead;
 };
+
+// A design as a model holds it (the design models `report` writes, read back): each gear's relief
+// as its modification keys give it (tip and root relief; nullopt for a digitised, fitted or
+// conventional one) and, for a face of thin slices, every lead key the page's sliders set (0 where
+// the model gives none).
+PageDesign modelDesign(const std::string& title, const io::ModelTree& tree, const GearSystem& system);
 
 // A tip relief in SI (roll angle in rad, amount in m) as a PageRelief with a start_roll_deg, the
 // values the design models of `report` and `optimise` hold (study::designModelYaml).

@@ -61,7 +61,7 @@ void setFaceKey(FaceSpec& face, UnitSystem units, const std::string& key, double
 }
 
 ModificationSpec reliefSpec(UnitSystem units, int gear, const std::string& type, const std::string& startKey,
-                            double startValue, double amount) {
+                            double startValue, double amount, double rootStart, double rootAmount) {
   if (gear != 0 && gear != 1) throw InputError("gear " + std::to_string(gear) + ": not 0 (pinion) or 1 (gear)");
   const std::string prefix = "modification." + std::string(io::kGearNames[gear]) + ".";
   ModificationSpec spec;
@@ -85,12 +85,15 @@ ModificationSpec reliefSpec(UnitSystem units, int gear, const std::string& type,
     throw InputError(prefix + startKey + ": not a relief start (expected start_roll_deg, start_diameter, start_percent or start_length)");
   }
   spec.amount = keyValue(prefix + "amount", amount, units);
+  // Root relief as the model reader takes it (src/io/system_builder.cpp): its start only with an amount.
+  spec.rootAmount = keyValue(prefix + "root_amount", rootAmount, units);
+  if (spec.rootAmount > 0.0) spec.rootStartRoll = keyValue(prefix + "root_start_roll_deg", rootStart, units);
   return spec;
 }
 
 std::string reliefYaml(UnitSystem units, int gear, const std::string& type, const std::string& startKey,
-                       double startValue, double amount) {
-  const ModificationSpec spec = reliefSpec(units, gear, type, startKey, startValue, amount);
+                       double startValue, double amount, double rootStart, double rootAmount) {
+  const ModificationSpec spec = reliefSpec(units, gear, type, startKey, startValue, amount, rootStart, rootAmount);
   const std::string prefix = "modification." + std::string(io::kGearNames[gear]) + ".";
   const auto line = [&](const std::string& leaf, const std::string& value) {
     const std::string unit(io::unitLabel(io::findKey(prefix + leaf)->quantity, units));
@@ -98,7 +101,11 @@ std::string reliefYaml(UnitSystem units, int gear, const std::string& type, cons
   };
   std::string text = "  " + std::string(io::kGearNames[gear]) + ":\n" + line("type", type);
   if (spec.type == ModificationType::None) return text;
-  return text + line(startKey, io::formatReal(startValue)) + line("amount", io::formatReal(amount));
+  text += line(startKey, io::formatReal(startValue)) + line("amount", io::formatReal(amount));
+  if (spec.rootAmount > 0.0) {
+    text += line("root_start_roll_deg", io::formatReal(rootStart)) + line("root_amount", io::formatReal(rootAmount));
+  }
+  return text;
 }
 
 std::string modelErrorText(const ModelError& error, UnitSystem units) {
@@ -250,33 +257,41 @@ std::vector<Modification> Session::bevelProfiles(const GearSystem& design, doubl
 }
 
 const HelicalStaticResult& Session::evaluateFace() {
-  if (!faceStatic_) {
-    faceStatic_ = solveHelicalStatic(face(), helicalFaceDesign(design_, *face_, faceProfile(design_, design_.torque)),
-                                     design_.torque);
+  if (!faceStatic_.valid) {
+    solveHelicalStatic(face(), helicalFaceDesign(design_, *face_, faceProfile(design_, design_.torque)), design_.torque,
+                       faceScratch_, faceStatic_.value);
+    faceStatic_.valid = true;
   }
-  return *faceStatic_;
+  return faceStatic_.value;
 }
 
 const HelicalStaticResult& Session::unmodifiedFace() {
-  if (!faceUnmodified_) {
+  if (!faceUnmodified_.valid) {
     GearSystem plain = design_;
     plain.face.lead = {};
-    faceUnmodified_ = solveHelicalStatic(face(), helicalFaceDesign(plain, *face_, Modification{}), design_.torque);
+    solveHelicalStatic(face(), helicalFaceDesign(plain, *face_, Modification{}), design_.torque, faceScratch_,
+                       faceUnmodified_.value);
+    faceUnmodified_.valid = true;
   }
-  return *faceUnmodified_;
+  return faceUnmodified_.value;
 }
 
 const BevelStaticResult& Session::evaluateBevel() {
-  if (!bevelStatic_) bevelStatic_ = solveBevelStatic(bevel(), bevelProfiles(design_, design_.torque), design_.torque);
-  return *bevelStatic_;
+  if (!bevelStatic_.valid) {
+    const std::vector<Modification> mods = bevelProfiles(design_, design_.torque);  // the designs point into it
+    solveBevelStatic(bevel(), bevelSliceDesigns(mods), design_.torque, scratch_, bevelStatic_.value);
+    bevelStatic_.valid = true;
+  }
+  return bevelStatic_.value;
 }
 
 const BevelStaticResult& Session::unmodifiedBevel() {
-  if (!bevelUnmodified_) {
-    bevelUnmodified_ =
-        solveBevelStatic(bevel(), std::vector<Modification>(bevel_->sliceSystems.size()), design_.torque);
+  if (!bevelUnmodified_.valid) {
+    const std::vector<Modification> none(bevel().sliceSystems.size());
+    solveBevelStatic(bevel(), bevelSliceDesigns(none), design_.torque, scratch_, bevelUnmodified_.value);
+    bevelUnmodified_.valid = true;
   }
-  return *bevelUnmodified_;
+  return bevelUnmodified_.value;
 }
 
 std::vector<double> Session::harris(const std::vector<double>& torques) {

@@ -36,15 +36,19 @@ namespace gearopt::explorer {
 // start_percent, start_length with its value; `amount` the relief at the tip. Checked against the
 // schema (the ranges and messages of the model readers) and converted to SI with the same factor;
 // throws InputError naming the key, "modification.pinion.amount = -1: out of range (expected …)".
+// `rootAmount` > 0 adds root relief of the same shape (the model's root_start_roll_deg, deg, and
+// root_amount, the model's deviation unit: from that roll angle down to the root form point, where
+// it reaches the amount), resolved as the model's own (resolveModification); 0 = none.
 ModificationSpec reliefSpec(UnitSystem units, int gear, const std::string& type, const std::string& startKey,
-                            double startValue, double amount);
+                            double startValue, double amount, double rootStart = 0.0, double rootAmount = 0.0);
 
 // The same modification as the lines of a YAML model: the gear's block under `modification:`
 // ("  pinion:\n    type: linear\n    start_roll_deg: 24.5  # deg\n    amount: 0.001  # in\n"),
 // numbers in their shortest exact form (io::formatReal), so that a model holding it reads back
-// to the same SI values bit for bit. Checked as reliefSpec.
+// to the same SI values bit for bit; with root relief its root_start_roll_deg and root_amount lines.
+// Checked as reliefSpec.
 std::string reliefYaml(UnitSystem units, int gear, const std::string& type, const std::string& startKey,
-                       double startValue, double amount);
+                       double startValue, double amount, double rootStart = 0.0, double rootAmount = 0.0);
 
 // The lead keys of a face the explorer sets (the model's keys: lead_modification.GEAR.crowning,
 // .end_relief_i.amount, .end_relief_i.length, .end_relief_ii.amount, .end_relief_ii.length,
@@ -140,10 +144,20 @@ class Session {
   std::optional<Modification> modification_;
   std::optional<StaticResult> static_;
   std::optional<StaticResult> unmodified_;
-  std::optional<HelicalStaticResult> faceStatic_;
-  std::optional<HelicalStaticResult> faceUnmodified_;
-  std::optional<BevelStaticResult> bevelStatic_;
-  std::optional<BevelStaticResult> bevelUnmodified_;
+  // A sliced solution kept between evaluations: invalidated, not freed, so that the next solve
+  // (the reusing solveHelicalStatic / solveBevelStatic, bit for bit the allocating ones) fills the
+  // same storage.
+  template <typename Result>
+  struct Reused {
+    Result value;
+    bool valid = false;
+    void reset() { valid = false; }
+  };
+  Reused<HelicalStaticResult> faceStatic_;
+  Reused<HelicalStaticResult> faceUnmodified_;
+  Reused<BevelStaticResult> bevelStatic_;
+  Reused<BevelStaticResult> bevelUnmodified_;
+  FaceScratch faceScratch_;
   // The dynamic model of the current design (built at the first survey after a change) and where
   // the last survey piece ended.
   std::optional<DynamicMesh> mesh_;

@@ -87,7 +87,8 @@ Json geometryJson(const Session& session) {
   const MeshGeometry& g = session.referenceGeometry();
   const double perLength = 1.0 / io::siFactor(io::Quantity::Length, session.model().units);
   const auto tooth = [&](const ToothGeometry& t) {
-    return Json{{"sap_roll_deg", t.sapRoll * kDegPerRad},
+    return Json{{"form_roll_deg", t.formRoll * kDegPerRad},  // where root relief reaches its amount
+                {"sap_roll_deg", t.sapRoll * kDegPerRad},
                 {"tip_roll_deg", t.tipRoll * kDegPerRad},
                 {"first_transition_roll_deg", t.firstTransitionRoll * kDegPerRad},
                 // On the involute r = r_b √(1 + ε²).

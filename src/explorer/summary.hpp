@@ -23,7 +23,8 @@ nlohmann::ordered_json unitsJson(const Session& session);
 
 // The geometry the sliders' ranges come from (Session::referenceGeometry): each gear's start of
 // active profile and tip (roll angle deg, diameter in the model's length unit), the path length,
-// the contact ratio, the relief starts the page offers, and for slices their number and layout.
+// the contact ratio, the relief starts the page offers, the root form roll angle (where root
+// relief reaches its amount), and for slices their number and layout.
 nlohmann::ordered_json geometryJson(const Session& session);
 
 // The static solution of the current design at the current torque (evaluating it if needed):

@@ -397,6 +397,11 @@ Document page(const SlicedComparisonReport& r, const std::vector<Figure>& combin
   files.items.push_back("`<study>-<design>.yaml`: each design as a model; `<design>/static/`, " +
                         std::string(r.bevel ? "`<design>/sweep/`, `<design>/bifurcation/`: " : ": ") +
                         "what the model commands write for it.");
+  if (r.explorePage) {
+    files.items.push_back("`explore.html`: the relief explorer with these designs loaded (each gear's tip and root "
+                          "relief" + std::string(r.bevel ? "" : ", the lead modification") +
+                          " as its model holds it): open it beside this page and choose a design under Design.");
+  }
   b.push_back(std::move(files));
 
   b.push_back(Heading{2, "Settings"});

@@ -96,6 +96,7 @@ struct SlicedComparisonReport {
   std::vector<SlicedDesignRecord> designs;
   std::string studyText, modelText;
   double seconds = 0.0;
+  bool explorePage = false;  // explore.html, the relief explorer with these designs, is beside the page
 };
 
 // Everything but "run" and the designs' own documents: "face" (bevel or sliced), the settings,

@@ -5,7 +5,7 @@
 //   node tests/explorer/evaluate.js ASSETS_DIR REQUEST.json
 //
 // REQUEST: {"document": "<model document path>", "cases": [{"relief": [[type, start_key, start,
-// amount] | null, ...2], "face": {lead key: value in model units} (a face's lead sliders,
+// amount(, root_start_roll_deg, root_amount)] | null, ...2], "face": {lead key: value in model units} (a face's lead sliders,
 // optional), "torque": model units | null, "harris": [torques] | null,
 // "survey": [rpm, ...] | null, "survey_piece": speeds per call (optional)}, ...], "repeat": N (optional: time N static evaluations and redraws,
 // the first case's pinion relief varied)}
@@ -25,7 +25,7 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
   for (const c of request.cases) {
     for (let g = 0; g < 2; ++g) {
       const r = c.relief ? c.relief[g] : null;
-      check(r === null ? ex.useModelRelief(g) : ex.setRelief(g, r[0], r[1], r[2], r[3]));
+      check(r === null ? ex.useModelRelief(g) : ex.setRelief(g, r[0], r[1], r[2], r[3], r[4] || 0, r[5] || 0));
     }
     if (c.face) for (const [key, value] of Object.entries(c.face)) check(ex.setFaceKey(key, value));
     if (c.torque !== null && c.torque !== undefined) check(ex.setTorque(c.torque));
@@ -46,7 +46,10 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
       }
     }
     if (c.yaml) {
-      result.relief_yaml = [0, 1].map((g) => c.relief && c.relief[g] ? ex.reliefYaml(g, ...c.relief[g]) : null);
+      result.relief_yaml = [0, 1].map((g) => {
+        const r = c.relief ? c.relief[g] : null;
+        return r ? ex.reliefYaml(g, r[0], r[1], r[2], r[3], r[4] || 0, r[5] || 0) : null;
+      });
     }
     out.cases.push(result);
   }
@@ -64,7 +67,7 @@ create({wasmBinary: fs.readFileSync(path.join(assets, 'gearopt_explorer.wasm'))}
       for (let round = 0; round < 5; ++round) {
         const t0 = process.hrtime.bigint(), c0 = process.cpuUsage();
         for (let i = 0; i < request.repeat; ++i) {
-          check(ex.setRelief(0, type, key, start, amount * (0.5 + 0.001 * (i % 1000))));
+          check(ex.setRelief(0, type, key, start, amount * (0.5 + 0.001 * (i % 1000)), 0, 0));
           check(ex.evaluateStatic());
           if (withHarris) check(ex.harris(torques));
         }

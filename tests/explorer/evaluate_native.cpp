@@ -53,7 +53,9 @@ int main(int argc, char** argv) {
         const Json r = c.contains("relief") && c["relief"].is_array() ? c["relief"][g] : Json();
         if (r.is_array()) {
           session.setModification(g, explorer::reliefSpec(units, g, r[0].get<std::string>(), r[1].get<std::string>(),
-                                                          r[2].get<double>(), r[3].get<double>()));
+                                                          r[2].get<double>(), r[3].get<double>(),
+                                                          r.size() > 4 ? r[4].get<double>() : 0.0,
+                                                          r.size() > 5 ? r[5].get<double>() : 0.0));
         } else {
           session.setModification(g, session.model().modification[static_cast<std::size_t>(g)]);
         }

@@ -15,7 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "src/explorer/page.hpp"
+#include "src/io/model_loader.hpp"
 #include "src/io/numbers.hpp"
+#include "src/io/units.hpp"
 #include "tests/figures.hpp"
 #include "tests/src/output_checks.hpp"
 #include "tests/src/test_support.hpp"
@@ -84,6 +87,83 @@ std::size_t embeddedImages(const std::string& html) {
   return n;
 }
 
+// The designs embedded in explore.html beside a report (the page's data block): the JSON the page reads.
+json exploreData(const fs::path& page) {
+  const std::string html = readFile(page);
+  const std::string open = "<script type=\"application/json\" id=\"gearopt-data\">";
+  const auto from = html.find(open);
+  if (from == std::string::npos) throw std::runtime_error("no data block in " + page.string());
+  const auto to = html.find("</script>", from);
+  return json::parse(html.substr(from + open.size(), to - from - open.size()));  // "<\/" is JSON's "</"
+}
+
+// The report's explore.html holds its designs as the report gives them: for each design, each gear's
+// tip and root relief (and a face's lead keys) are the values of the design's written model, and
+// in SI the numbers of summary.json's design block; the report page lists it. Without the explorer
+// built (the lean main job), no page and run.explore_html null.
+void expectExplorePageHoldsTheDesigns(const fs::path& out, const json& doc, UnitSystem units) {
+  bool built = true;
+  try {
+    explorer::explorerAssets();
+  } catch (const explorer::AssetsMissing&) {
+    built = false;
+  }
+  if (!built) {
+    EXPECT_FALSE(fs::exists(out / "explore.html"));
+    EXPECT_TRUE(doc["run"]["explore_html"].is_null());
+    return;
+  }
+  ASSERT_TRUE(fs::exists(out / "explore.html"));
+  EXPECT_EQ(doc["run"]["explore_html"], fs::absolute(out / "explore.html").lexically_normal().string());
+  EXPECT_NE(readFile(out / "report.html").find("<code>explore.html</code>: the relief explorer with these designs"),
+            std::string::npos);
+  const json data = exploreData(out / "explore.html");
+  EXPECT_NE(data["origin"].get<std::string>().find("the report of study study.yaml"), std::string::npos)
+      << data["origin"];
+  ASSERT_EQ(data["designs"].size(), doc["designs"].size());
+  const double deviation = io::siFactor(io::Quantity::Deviation, units);
+  for (std::size_t i = 0; i < doc["designs"].size(); ++i) {
+    const json& d = doc["designs"][i];
+    const json& page = data["designs"][i];
+    EXPECT_EQ(page["title"], d["title"]);
+    const io::LoadedModel model = io::loadModel(out / d["model_file"].get<std::string>());
+    for (int g = 0; g < 2; ++g) {
+      const std::string gear = g == 0 ? "pinion" : "gear";
+      const json& relief = page["relief"][g];
+      const json& report = d["relief"][gear];
+      const std::string prefix = "modification." + gear + ".";
+      ASSERT_TRUE(relief.is_object()) << d["key"] << " " << gear;
+      // The written model's keys, as they read back (the page takes them from it).
+      EXPECT_EQ(relief["type"], model.tree.text(prefix + "type").empty() ? "none" : model.tree.text(prefix + "type"));
+      if (relief["type"] == "none") continue;
+      EXPECT_EQ(relief["start_key"], "start_roll_deg");
+      EXPECT_EQ(relief["start"].get<double>(), *io::parseReal(model.tree.text(prefix + "start_roll_deg")));
+      EXPECT_EQ(relief["amount"].get<double>(), *io::parseReal(model.tree.text(prefix + "amount")));
+      EXPECT_EQ(relief["root_amount"].get<double>(), io::parseReal(model.tree.text(prefix + "root_amount")).value_or(0.0));
+      // The report's numbers (SI): the start in degrees exactly (both rad · 180/π, written in the
+      // shortest exact form), the amounts to one rounding of the unit conversion.
+      EXPECT_EQ(relief["start"].get<double>(), report["start_roll_deg"].get<double>());
+      EXPECT_NEAR(relief["amount"].get<double>() * deviation, report["amount_m"].get<double>(),
+                  1e-15 * report["amount_m"].get<double>());
+      if (report.contains("root_amount_m") && report["root_amount_m"].get<double>() > 0.0) {
+        EXPECT_EQ(relief["root_start"].get<double>(), report["root_start_roll_deg"].get<double>());
+        EXPECT_EQ(relief["root_start"].get<double>(), *io::parseReal(model.tree.text(prefix + "root_start_roll_deg")));
+        EXPECT_NEAR(relief["root_amount"].get<double>() * deviation, report["root_amount_m"].get<double>(),
+                    1e-15 * report["root_amount_m"].get<double>());
+      } else {
+        EXPECT_EQ(relief["root_amount"].get<double>(), 0.0);
+      }
+      if (report.contains("crowning_m")) {
+        const std::string key = "lead_modification." + gear + ".crowning";
+        ASSERT_TRUE(page["lead"].contains(key)) << page["lead"];
+        EXPECT_EQ(page["lead"][key].get<double>(), *io::parseReal(model.tree.text(key)));
+        EXPECT_NEAR(page["lead"][key].get<double>() * deviation, report["crowning_m"].get<double>(),
+                    1e-15 * report["crowning_m"].get<double>());
+      }
+    }
+  }
+}
+
 TEST_F(SlicedReportCli, BevelReportWritesOneConsistentSetWhoseNumbersObeyThePhysics) {
   writeStudy("BEVEL-32-32.yaml", kBevelBody);
   const RunResult r = run({"report", "study.yaml", "--out", "out", "--json", "out.json", "--quiet"});
@@ -107,6 +187,14 @@ TEST_F(SlicedReportCli, BevelReportWritesOneConsistentSetWhoseNumbersObeyThePhys
   const std::string html = readFile(dir / "out" / "report.html");
   // The combined chart and each design's STE, sweep and bifurcation charts, embedded.
   EXPECT_EQ(embeddedImages(html), 1u + 3u * 3u);
+
+  // explore.html: the three designs with their tip and root relief (a bevel pair: no lead sliders).
+  expectExplorePageHoldsTheDesigns(dir / "out", doc, UnitSystem::SI);
+  bool anyRoot = false;
+  for (const auto& d : doc["designs"]) {
+    for (const char* gear : {"pinion", "gear"}) anyRoot = anyRoot || d["relief"][gear].contains("root_amount_m");
+  }
+  EXPECT_TRUE(anyRoot);  // the study designs root relief: its designs carry it
 
   const json& none = designOf(doc, "unmodified");
   const json& best = designOf(doc, "static_optimum");
@@ -198,6 +286,15 @@ TEST_F(SlicedReportCli, FaceReportComparesStaticAndRobustOptimaAndSaysItHasNoDyn
   const json& none = designOf(doc, "unmodified");
   const json& nominal = designOf(doc, "static_optimum");
   const json& robust = designOf(doc, "robust_optimum");
+  // explore.html: the designs' tip relief and the pinion's crowning; the unmodified face none.
+  expectExplorePageHoldsTheDesigns(dir / "out", doc, UnitSystem::Metric);
+  if (fs::exists(dir / "out" / "explore.html")) {
+    const json data = exploreData(dir / "out" / "explore.html");
+    EXPECT_EQ(data["designs"][0]["lead"]["lead_modification.pinion.crowning"], 0.0);
+    EXPECT_TRUE(nominal["relief"]["pinion"].contains("crowning_m"));  // the study designs the crowning
+    // The misalignment is the assembly's: every design at the model's 15 µm.
+    for (const auto& d : data["designs"]) EXPECT_EQ(d["lead"]["mesh.misalignment"], 15.0);
+  }
   for (const json* d : {&none, &nominal, &robust}) {
     EXPECT_GE((*d)["face_load_factor"].get<double>(), 1.0);  // max over the face / its mean
   }

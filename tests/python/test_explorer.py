@@ -82,6 +82,9 @@ def relief_sets(relief):
         if r[0] != "none":
             # Setting one start key drops the model's other (src/io/overrides.cpp).
             sets += ["--set", f"modification.{gear}.{r[1]}={r[2]!r}", "--set", f"modification.{gear}.amount={r[3]!r}"]
+            if len(r) > 4:  # root relief: [..., root_start_roll_deg, root_amount]
+                sets += ["--set", f"modification.{gear}.root_start_roll_deg={r[4]!r}",
+                         "--set", f"modification.{gear}.root_amount={r[5]!r}"]
     return sets
 
 
@@ -90,6 +93,10 @@ def relief_sets(relief):
 DESIGNS = [
     ("TEST-1.IN", None, None),
     ("TEST-1.IN", [["linear", "start_roll_deg", 25.05, 0.001005], ["parabolic1", "start_diameter", 3.6, 0.0009]], 500.0),
+    # Tip and root relief (the page's root sliders: root_start_roll_deg between the start of active
+    # profile, 10.76°, and the tip relief's start; root_amount in inches).
+    ("TEST-1.IN", [["linear", "start_roll_deg", 25.05, 0.001005, 14.0, 0.0004],
+                   ["parabolic1", "start_roll_deg", 24.0, 0.0009, 13.0, 0.0003]], None),
     ("TEST-2.IN", None, None),
     ("TEST-2.IN", [["parabolic2", "start_roll_deg", 24.0, 0.0008], ["none", "start_roll_deg", 0, 0]], None),
     ("TEST-3.IN", None, None),
@@ -153,7 +160,7 @@ def test_wasm_survey_matches_native_sweep(tmp_path):
 def test_relief_yaml_reads_back_to_the_same_numbers(tmp_path):
     """The lines the page writes for a slider design, in a model file, give the page's numbers."""
     require_explorer()
-    relief = [["parabolic1", "start_roll_deg", 24.873, 0.00097], ["linear", "start_diameter", 3.61, 0.00102]]
+    relief = [["parabolic1", "start_roll_deg", 24.873, 0.00097, 14.2, 0.00031], ["linear", "start_diameter", 3.61, 0.00102]]
     result = wasm(tmp_path, GEARS / "TEST-1.yaml", [{"relief": relief, "torque": None, "yaml": True}])["cases"][0]
     # TEST-1.yaml without its modification section, then the page's.
     lines, keep, inside = (GEARS / "TEST-1.yaml").read_text().splitlines(keepends=True), [], False
@@ -162,6 +169,8 @@ def test_relief_yaml_reads_back_to_the_same_numbers(tmp_path):
             inside = line.startswith("modification:")
         if not inside:
             keep.append(line)
+    assert "    root_start_roll_deg: 14.2  # deg\n    root_amount: 0.00031  # in\n" in result["relief_yaml"][0]
+    assert "root_" not in result["relief_yaml"][1]  # no root relief: no root keys
     model = tmp_path / "design.yaml"
     model.write_text("".join(keep) + "modification:\n" + "".join(result["relief_yaml"]))
     native = native_json("static", model)
@@ -194,6 +203,11 @@ SLICED = [
     ("BEVEL-32-32.yaml", None, None, None),
     ("BEVEL-32-32.yaml", [["linear", "start_percent", 40.0, 2e-5], ["parabolic1", "start_roll_deg", 24.0, 1.5e-5]],
      None, 250.0),
+    # Tip and root relief on every Tredgold slice (the bevel report's design variables), and on a crowned face.
+    ("BEVEL-32-32.yaml", [["linear", "start_roll_deg", 24.0, 1e-5, 19.0, 1.5e-5],
+                          ["linear", "start_roll_deg", 22.0, 1e-5, 17.0, 1e-5]], None, None),
+    ("HELICAL-1.yaml", [["linear", "start_roll_deg", 27.0, 12.0, 20.0, 6.0], None],
+     {"lead_modification.pinion.crowning": 8.0}, None),
 ]
 
 
@@ -265,6 +279,17 @@ def test_wasm_slices_match_the_native_session(tmp_path, model, relief, face, tor
         numbers.remove(key)
         worst = max(abs(a - b) for a, b in zip(np.ravel(result[key]), np.ravel(native[key]))) / scale
         assert worst <= REL, f"{model} {key}: WASM and native differ by {worst:.3g} of the STE"
+    if relief and any(r and len(r) > 4 for r in relief):
+        # Root relief as the model reader takes it: `gearopt static` of the model with those keys
+        # (the sliced static solution of the command line) gives the page's PTP STE.
+        args = ["static", GEARS / model, *relief_sets(relief)]
+        for key, value in (face or {}).items():
+            args += ["--set", f"{key}={value!r}"]
+        if torque is not None:
+            args += ["--torque", repr(torque)]
+        cli = native_json(*args)
+        assert abs(result["ste_ptp_m"] - cli["ste_ptp_m"]) <= REL * ste_scale, (result["ste_ptp_m"], cli["ste_ptp_m"])
+        assert abs(result["ste_ptp_m"] - result["unmodified_ste_ptp_m"]) > 1e-3 * result["unmodified_ste_ptp_m"]
     for key in numbers + arrays:
         # Each slice's line load at each position (48 slices x 121 positions of HELICAL-1) differs by
         # up to 2.6e-12 of its peak between the builds while their sum over the face (the STE,

@@ -426,3 +426,160 @@ def test_a_bevel_page_shows_its_slices(browser, tmp_path):
     not_blank(png, "explore.html of BEVEL-32-32")
     assert browser.evaluate("window.gearoptExplorer.errors") == []
     assert browser.console_errors() == []
+
+
+# Small sliced reports (as tests/optim/sliced_report_cli_test.cpp's, smaller: the page, not the
+# searches, is under test): a bevel pair's tip and root relief on both gears, and the misaligned
+# HELICAL-1's tip relief and crowning.
+QUICK_BEVEL_STUDY = """objective: ste-ptp
+torque: 317
+design: {variables: both, shapes: linear, relief: [tip, root]}
+search: {algorithm: crs2-lm+bobyqa, max_evaluations: 200, seed: 1}
+dynamic_search: {objective: dte-rms, algorithm: crs2-lm+bobyqa, max_evaluations: 20, seed: 1}
+report:
+  ratio_sweep: {from: 0.9, to: 1.1, step: 0.1}
+  design_ratio: 1.0
+  bifurcation: {from: 0.9, to: 1.1, points: 3, periods: 4}
+"""
+QUICK_FACE_STUDY = """objective: face-load-factor
+torque: 200
+design: {variables: tied, shapes: linear, relief: [tip, crowning]}
+search: {algorithm: crs2-lm+bobyqa, max_evaluations: 40, seed: 1}
+"""
+
+
+def sliced_report(tmp_path, model, body):
+    (tmp_path / "study.yaml").write_text(f"name: s\nmodel: {GEARS / model}\n" + body)
+    gearopt("report", "study.yaml", "--quiet", cwd=tmp_path)
+    folder = tmp_path / "results" / "s"
+    return folder, json.loads((folder / "summary.json").read_text())
+
+
+def sliced_static(model, *args):
+    """`gearopt static` of a sliced model: the PTP STE it prints (six digits, "4.00309 µm") and its JSON."""
+    out = gearopt("static", model, *args).stdout
+    line = next(l for l in out.splitlines() if l.strip().startswith("PTP static transmission error"))
+    printed = line.split("error", 1)[1].split("(")[0].strip()
+    return printed, json.loads(gearopt("static", model, *args, "--quiet", "--json", "-").stdout)
+
+
+def assert_sliced_ptp(browser, model, *args):
+    """The page's PTP STE is gearopt static's of `model`: its SI value to the two builds' agreement
+    (1e-12, test_explorer.py), its text (4 digits, as the page prints slices' numbers) the printed
+    number's to those digits."""
+    printed, native = sliced_static(model, *args)
+    page = browser.evaluate("window.gearoptExplorer.lastStatic")
+    assert abs(page["ste_ptp_m"] - native["ste_ptp_m"]) <= 1e-12 * native["ste_ptp_m"], (page["ste_ptp_m"], native)
+    shown = browser.evaluate("document.getElementById('ptp-ste').textContent")
+    value, unit = printed.split()
+    assert shown == "%.4g %s" % (float(value), unit), (shown, printed)
+    return shown, native
+
+
+def load_design(browser, title):
+    titles = browser.evaluate("Array.from(document.getElementById('design-list').options).map(o => o.text)")
+    before = browser.evaluate("window.gearoptExplorer.staticCount")
+    browser.evaluate(f"document.getElementById('design-list').value = '{titles.index(title)}'")
+    left, top, width, height = browser.centre("load-design")
+    browser.click(left + width / 2, top + height / 2)
+    browser.wait_for(f"window.gearoptExplorer.staticCount > {before}", f"the redraw of {title}", 60)
+
+
+def number(browser, element_id):
+    return float(browser.evaluate(f"document.getElementById('{element_id}').value"))
+
+
+def test_the_bevel_report_page_loads_its_root_relief_designs(browser, tmp_path):
+    """Issue 25 items 3 and 4: the bevel report's explore.html holds its designs' tip and root relief;
+    loading the static optimum shows gearopt static's PTP STE of its written model, and the root-relief
+    slider moves it to gearopt static's of the design downloaded."""
+    folder, summary = sliced_report(tmp_path, "BEVEL-32-32.yaml", QUICK_BEVEL_STUDY)
+    downloads = tmp_path / "downloads"
+    downloads.mkdir()
+    browser.call("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(downloads)})
+    open_page(browser, folder / "explore.html")
+    assert browser.evaluate("window.gearoptExplorer.kind") == "bevel"
+    origin = browser.evaluate("document.getElementById('origin').textContent")
+    assert "The report's designs are loaded (the report of study study.yaml" in origin, origin
+    titles = browser.evaluate("Array.from(document.getElementById('design-list').options).map(o => o.text)")
+    assert titles == ["the model's relief", "unmodified", "static optimum", "dynamic optimum"]
+
+    for design in summary["designs"]:
+        load_design(browser, design["title"])
+        model = folder / design["model_file"]
+        # The displayed PTP STE is gearopt static's of the design's written model, to the printed digits.
+        assert_sliced_ptp(browser, model)
+        # The sliders hold the design's tip and root relief (SI model: m and deg).
+        for gear in ("pinion", "gear"):
+            relief = design["relief"][gear]
+            if relief["shape"] == "none":
+                assert number(browser, f"{gear}-amount-number") == 0.0
+                continue
+            assert number(browser, f"{gear}-start-number") == relief["start_roll_deg"]
+            assert number(browser, f"{gear}-amount-number") == relief["amount_m"]
+            assert number(browser, f"{gear}-root-amount-number") == relief.get("root_amount_m", 0.0)
+            if relief.get("root_amount_m", 0.0) > 0:
+                assert number(browser, f"{gear}-root-start-number") == relief["root_start_roll_deg"]
+
+    # The static optimum, then the pinion's root relief: its start moved to halfway between the
+    # start of active profile and the tip relief's start (the search may leave it below the active
+    # profile, where no amount changes the STE), then its amount to 70 % of its slider.
+    static = next(d for d in summary["designs"] if d["key"] == "static_optimum")
+    assert "root_amount_m" in static["relief"]["pinion"], static["relief"]  # the study designs root relief
+    load_design(browser, static["title"])
+    sap = browser.evaluate("window.gearoptExplorer.geometry.pinion.sap_roll_deg")
+    target = sap + 0.5 * (static["relief"]["pinion"]["start_roll_deg"] - sap)
+    moved = {}
+    for element, at in (("pinion-root-start", None), ("pinion-root-amount", 0.7)):
+        lo, hi = browser.evaluate(f"[Number(document.getElementById('{element}-slider').min), "
+                                  f"Number(document.getElementById('{element}-slider').max)]")
+        at = (target - lo) / (hi - lo) if at is None else at
+        before = browser.evaluate("window.gearoptExplorer.staticCount")
+        left, top, width, height = browser.centre(element + "-slider")
+        browser.click(left + at * width, top + height / 2)
+        browser.wait_for(f"window.gearoptExplorer.staticCount > {before}", f"the redraw after {element}", 60)
+        moved[element] = browser.evaluate(f"document.getElementById('{element}-number').value")
+    assert sap < float(moved["pinion-root-start"]) < static["relief"]["pinion"]["start_roll_deg"], moved
+    root = moved["pinion-root-amount"]
+    assert float(root) > 0 and float(root) != static["relief"]["pinion"]["root_amount_m"], root
+    # gearopt static of the written static optimum with that root amount: the page's number.
+    shown, native = assert_sliced_ptp(browser, folder / static["model_file"],
+                                      "--set", f"modification.pinion.root_start_roll_deg={moved['pinion-root-start']}",
+                                      "--set", f"modification.pinion.root_amount={root}")
+    assert native["ste_ptp_m"] != sliced_static(folder / static["model_file"])[1]["ste_ptp_m"]  # the root relief moved it
+    # And the design downloaded as a model reads back to it.
+    design = download_design(browser, downloads)
+    text = design.read_text()
+    # The pinion's root amount as written (the shortest text of the same double; the gear's may follow).
+    written = [float(l.split(":", 1)[1].split("#")[0]) for l in text.splitlines() if l.strip().startswith("root_amount:")]
+    assert written and written[0] == float(root), text
+    assert assert_sliced_ptp(browser, design)[0] == shown
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    shutil.copy(design, RESULTS / "bevel-root-relief-explored.yaml")
+    assert browser.evaluate("window.gearoptExplorer.errors") == []
+    assert browser.console_errors() == []
+
+
+def test_the_helical_crowning_report_page_loads_its_designs(browser, tmp_path):
+    """Issue 25 items 3 and 4: the face report's explore.html holds its designs' tip relief and crowning;
+    each design loaded shows gearopt static's PTP STE and K_Hβ of its written model."""
+    folder, summary = sliced_report(tmp_path, "HELICAL-1-misaligned.yaml", QUICK_FACE_STUDY)
+    open_page(browser, folder / "explore.html")
+    assert browser.evaluate("window.gearoptExplorer.kind") == "face"
+    titles = browser.evaluate("Array.from(document.getElementById('design-list').options).map(o => o.text)")
+    assert titles == ["the model's relief"] + [d["title"] for d in summary["designs"]]
+    for design in summary["designs"]:
+        load_design(browser, design["title"])
+        _, native = assert_sliced_ptp(browser, folder / design["model_file"])
+        page = browser.evaluate("window.gearoptExplorer.lastStatic")
+        # K_Hβ of the written model, to the two builds' agreement (test_explorer.py), as printed.
+        assert abs(page["face_load_factor"] - native["face_load_factor"]) <= 1e-12 * native["face_load_factor"]
+        assert browser.evaluate("document.getElementById('face-load-factor').textContent") == \
+            "%.4g" % native["face_load_factor"]
+        crowning = design["relief"]["pinion"].get("crowning_m", 0.0)
+        # The crowning slider holds the design's (µm in this metric model; one rounding of the unit).
+        shown = number(browser, "lead-modification-pinion-crowning-number")
+        assert abs(shown * 1e-6 - crowning) <= 1e-15 * max(crowning, 1e-300), (shown, crowning)
+        assert number(browser, "mesh-misalignment-number") == 15.0  # the assembly's, every design
+    assert browser.evaluate("window.gearoptExplorer.errors") == []
+    assert browser.console_errors() == []

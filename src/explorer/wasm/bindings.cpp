@@ -56,9 +56,12 @@ class Explorer {
   std::string geometry() const { return session_ ? geometryJson(*session_).dump() : "{}"; }
   std::string kind() const { return session_ ? kindName(session_->kind()) : ""; }
 
-  std::string setRelief(int gear, const std::string& type, const std::string& startKey, double start, double amount) {
+  // Tip relief, and root relief when rootAmount > 0 (root_start_roll_deg, root_amount): reliefSpec.
+  std::string setRelief(int gear, const std::string& type, const std::string& startKey, double start, double amount,
+                        double rootStart, double rootAmount) {
     return guarded([&] {
-      session().setModification(gear, reliefSpec(session().model().units, gear, type, startKey, start, amount));
+      session().setModification(
+          gear, reliefSpec(session().model().units, gear, type, startKey, start, amount, rootStart, rootAmount));
     });
   }
   std::string useModelRelief(int gear) {
@@ -81,9 +84,9 @@ class Explorer {
     });
   }
   std::string reliefYaml(int gear, const std::string& type, const std::string& startKey, double start,
-                         double amount) {
+                         double amount, double rootStart, double rootAmount) {
     try {
-      return explorer::reliefYaml(session().model().units, gear, type, startKey, start, amount);
+      return explorer::reliefYaml(session().model().units, gear, type, startKey, start, amount, rootStart, rootAmount);
     } catch (const std::exception& e) {
       return std::string("# ") + e.what();
     }

@@ -59,7 +59,7 @@
   // 'spur' (one mesh), 'face' (a helical or lead-modified face as thin slices) or 'bevel' (its
   // Tredgold slices): what the evaluator solves and so which charts the page draws.
   let kind = 'spur';
-  const gears = [];  // per gear: {shape, startKey, start, amount, model: bool} and its elements
+  const gears = [];  // per gear: its value {shape, startKey, start, amount, rootStart, rootAmount} and its elements
   const lead = [];   // a face's lead keys: {key, value, control}
 
   function slider(parent, id, label, unit) {
@@ -145,7 +145,11 @@
     for (const k of keys) key.add(new Option(START_LABELS[k], k));
     const start = slider(box, GEARS[g] + '-start', 'start', '');
     const amount = slider(box, GEARS[g] + '-amount', 'amount', units.input.deviation.label);
-    const gear = {shape, key, start, amount, value: null};
+    // Root relief of the same shape, from its start roll angle down to the root form point, where
+    // it reaches its amount (the model's root_start_roll_deg and root_amount; amount 0 = none).
+    const rootStart = slider(box, GEARS[g] + '-root-start', 'root relief start roll angle', 'deg');
+    const rootAmount = slider(box, GEARS[g] + '-root-amount', 'root relief amount', units.input.deviation.label);
+    const gear = {shape, key, start, amount, rootStart, rootAmount, value: null};
     gears[g] = gear;
     shape.addEventListener('change', () => { gear.value.shape = shape.value; changed(); });
     key.addEventListener('change', () => {
@@ -156,7 +160,7 @@
       showGear(g);
       changed();
     });
-    for (const [control, field] of [[start, 'start'], [amount, 'amount']]) {
+    for (const [control, field] of [[start, 'start'], [amount, 'amount'], [rootStart, 'rootStart'], [rootAmount, 'rootAmount']]) {
       bind(control, (v) => { gear.value[field] = v; changed(); }, Number.isFinite);
     }
   }
@@ -200,10 +204,25 @@
     entry.dirty = true;
   }
 
+  // A root relief start to show while a gear has none: a quarter of the way up its active profile.
+  function rootStartDefault(g) {
+    const t = geometry[GEARS[g]];
+    return Number(G.Explorer.significant(t.sap_roll_deg + 0.25 * (t.tip_roll_deg - t.sap_roll_deg), 6));
+  }
+
+  // A gear's slider values from a relief of the page's data (the model's own or a design's).
+  function reliefValue(g, r) {
+    return {shape: r.type, startKey: r.start_key, start: r.start, amount: r.amount,
+            rootStart: r.root_amount > 0 ? r.root_start : rootStartDefault(g), rootAmount: r.root_amount};
+  }
+
   function modelValue(g) {
     const own = data.model_relief[g];
-    if (own.type === null) return {shape: 'model', startKey: 'start_roll_deg', start: geometry[GEARS[g]].tip_roll_deg - 1, amount: 0};
-    return {shape: own.type, startKey: own.start_key, start: own.start, amount: own.amount};
+    if (own.type === null) {
+      return {shape: 'model', startKey: 'start_roll_deg', start: geometry[GEARS[g]].tip_roll_deg - 1, amount: 0,
+              rootStart: rootStartDefault(g), rootAmount: 0};
+    }
+    return reliefValue(g, own);
   }
 
   function showGear(g) {
@@ -219,8 +238,18 @@
     setRange(gear.amount, 0, amountMax);
     gear.amount.range.value = v.amount;
     gear.amount.number.value = v.amount;
+    const t = geometry[GEARS[g]];
+    setRange(gear.rootStart, Math.min(t.form_roll_deg, v.rootStart), Math.max(t.tip_roll_deg, v.rootStart));
+    gear.rootStart.range.value = v.rootStart;
+    gear.rootStart.number.value = v.rootStart;
+    setRange(gear.rootAmount, 0, Math.max(Number(gear.amount.range.max) || 0, 1.5 * v.rootAmount));
+    gear.rootAmount.range.value = v.rootAmount;
+    gear.rootAmount.number.value = v.rootAmount;
     const editable = v.shape !== 'model' && v.shape !== 'none';
-    for (const c of [gear.key, gear.start.range, gear.start.number, gear.amount.range, gear.amount.number]) c.disabled = !editable;
+    for (const c of [gear.key, gear.start.range, gear.start.number, gear.amount.range, gear.amount.number,
+                     gear.rootStart.range, gear.rootStart.number, gear.rootAmount.range, gear.rootAmount.number]) {
+      c.disabled = !editable;
+    }
   }
 
   // --- Evaluation and charts ----------------------------------------------------------------
@@ -277,7 +306,8 @@
   function applyDesign() {
     for (let g = 0; g < 2; ++g) {
       const v = gears[g].value;
-      const error = v.shape === 'model' ? ex.useModelRelief(g) : ex.setRelief(g, v.shape, v.startKey, v.start, v.amount);
+      const error = v.shape === 'model' ? ex.useModelRelief(g)
+          : ex.setRelief(g, v.shape, v.startKey, v.start, v.amount, v.rootStart, v.rootAmount);
       if (error) return error;
     }
     for (const entry of lead) {
@@ -611,7 +641,8 @@
     text += 'modification:\n';
     for (let g = 0; g < 2; ++g) {
       const v = gears[g].value;
-      text += v.shape === 'model' ? data.model_relief[g].yaml : ex.reliefYaml(g, v.shape, v.startKey, v.start, v.amount);
+      text += v.shape === 'model' ? data.model_relief[g].yaml
+          : ex.reliefYaml(g, v.shape, v.startKey, v.start, v.amount, v.rootStart, v.rootAmount);
     }
     return text;
   }
@@ -627,22 +658,30 @@
     setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
   }
 
+  // A design: each gear's relief (null: the model's own) and, for a face, the lead keys it sets
+  // (any other key the model's own value).
   function loadDesign(index) {
     const d = designs[index];
     for (let g = 0; g < 2; ++g) {
       const r = d.relief[g];
-      gears[g].value = r === null ? modelValue(g) : {shape: r.type, startKey: r.start_key, start: r.start, amount: r.amount};
+      gears[g].value = r === null ? modelValue(g) : reliefValue(g, r);
       showGear(g);
     }
-    if (index === 0) for (const entry of lead) { entry.value = entry.model; showLead(entry); }
+    for (const entry of lead) {
+      entry.value = Object.prototype.hasOwnProperty.call(d.lead, entry.key) ? d.lead[entry.key] : entry.model;
+      showLead(entry);
+    }
     changed();
   }
 
-  // The model's own relief, the unmodified gears (unless a design of the page is that already) and
-  // the designs the page was written with.
-  const NONE = {type: 'none', start_key: 'start_roll_deg', start: 0, amount: 0};
-  const designs = [{title: 'the model\'s relief', relief: [null, null]}]
-      .concat(data.designs.some((d) => d.title === 'unmodified') ? [] : [{title: 'unmodified', relief: [NONE, NONE]}])
+  // The model's own relief, the unmodified gears (unless a design of the page is that already: no
+  // profile or lead modification, the model's misalignment) and the designs the page was written with.
+  const NONE = {type: 'none', start_key: 'start_roll_deg', start: 0, amount: 0, root_start: 0, root_amount: 0};
+  const UNMODIFIED_LEAD = {};
+  for (const item of data.lead) if (item.key !== 'mesh.misalignment') UNMODIFIED_LEAD[item.key] = 0;
+  const designs = [{title: 'the model\'s relief', relief: [null, null], lead: {}}]
+      .concat(data.designs.some((d) => d.title === 'unmodified') ? []
+              : [{title: 'unmodified', relief: [NONE, NONE], lead: UNMODIFIED_LEAD}])
       .concat(data.designs);
 
   function setKindCaptions() {
@@ -686,6 +725,7 @@
     if (error) { fail(error); return; }
     units = JSON.parse(ex.units());
     geometry = JSON.parse(ex.geometry());
+    state.geometry = geometry;
     kind = ex.kind();
     state.kind = kind;
     [COARSE, REFINED] = SURVEY_SPEEDS[kind];
@@ -693,7 +733,7 @@
     state.torque = data.torque;
     const unmodifiedPtp = [];
     // The unmodified Harris curve, once: it does not change with the relief.
-    for (let g = 0; g < 2; ++g) ex.setRelief(g, 'none', 'start_roll_deg', 0, 0);
+    for (let g = 0; g < 2; ++g) ex.setRelief(g, 'none', 'start_roll_deg', 0, 0, 0, 0);
     // A face's unmodified gears have no lead modification either (the model's misalignment stays).
     for (const item of data.lead) if (item.key !== 'mesh.misalignment') ex.setFaceKey(item.key, 0);
     const harrisError = ex.harris(harrisTorques());
@@ -717,7 +757,7 @@
       buildLead(Math.abs(mean));
       setKindCaptions();
     }
-    for (const d of designs) for (const r of d.relief) if (r) amountMax = Math.max(amountMax, 1.5 * r.amount);
+    for (const d of designs) for (const r of d.relief) if (r) amountMax = Math.max(amountMax, 1.5 * r.amount, 1.5 * r.root_amount);
     for (let g = 0; g < 2; ++g) {
       setRange(gears[g].amount, 0, amountMax);
       showGear(g);
