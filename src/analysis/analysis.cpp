@@ -1,6 +1,8 @@
 #include "src/analysis/analysis.hpp"
 
 #include "models/dynamic_analysis.hpp"
+#include "src/parallel/batch.hpp"
+#include "src/report/build_info.hpp"
 
 namespace gearopt::analysis {
 
@@ -25,6 +27,16 @@ Json runHead(const Destination& destination, unsigned threads) {
 
 void addJsonPath(Json& run, const Destination& destination) {
   if (!destination.json.empty() && destination.json != "-") run["json_path"] = absolutePath(destination.json);
+}
+
+Json studyRunRecord(const Destination& destination, unsigned threads, const fs::path& study, const fs::path& folder) {
+  Json run = runHead(destination, threads);
+  run["ranks"] = parallel::ranks().size;  // MPI ranks the work went across
+  report::addBuildInfo(run);
+  run["study_path"] = absolutePath(study);
+  run["out_dir"] = absolutePath(folder);
+  addJsonPath(run, destination);
+  return run;
 }
 
 }  // namespace gearopt::analysis

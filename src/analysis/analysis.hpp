@@ -72,5 +72,9 @@ unsigned threadCount(unsigned threads);
 Json runHead(const Destination& destination, unsigned threads);
 // json_path, when the document goes to a file of its own.
 void addJsonPath(Json& run, const Destination& destination);
+// A study's run record as far as every study command has it, in this order: the head, the MPI
+// ranks, the build, study_path, out_dir and json_path (e.g. an interrupted report's).
+Json studyRunRecord(const Destination& destination, unsigned threads, const std::filesystem::path& study,
+                    const std::filesystem::path& folder);
 
 }  // namespace gearopt::analysis

@@ -544,13 +544,7 @@ Outputs comparisonOutputs(const ComparisonResult& result, const Destination& des
       json["static_search"] = j;
     }
     if (const auto& d = result.dynamicSoFar) json["dynamic_search"] = {{"evaluations", d->evaluations}, {"best_value", d->best}};
-    Json run = runHead(destination, result.threads);
-    run["ranks"] = parallel::ranks().size;  // MPI ranks the evaluation batches went across
-    report::addBuildInfo(run);
-    run["study_path"] = absolutePath(s.file);
-    run["out_dir"] = absolutePath(folder);
-    addJsonPath(run, destination);
-    json["run"] = run;
+    json["run"] = studyRunRecord(destination, result.threads, s.file, folder);
     out.files = {{folder / "summary.json", json.dump(2) + "\n"}};
     out.message = "interrupted during the " + result.stage + "; only " + (folder / "summary.json").string() +
                   " was written, with what was completed\n";

@@ -297,13 +297,7 @@ Outputs slicedComparisonOutputs(const SlicedComparison& c, const Destination& de
       json["static_search"] = {{"evaluations", c.optimised.search.evaluations},
                                {"best_value", c.optimised.search.bestRun().summary.value}};
     }
-    Json run = runHead(destination, c.threads);
-    run["ranks"] = parallel::ranks().size;
-    report::addBuildInfo(run);
-    run["study_path"] = absolutePath(s.file);
-    run["out_dir"] = absolutePath(folder);
-    addJsonPath(run, destination);
-    json["run"] = run;
+    json["run"] = studyRunRecord(destination, c.threads, s.file, folder);
     out.files = {{folder / "summary.json", json.dump(2) + "\n"}};
     out.document = std::move(json);
     out.message = "interrupted during the " + c.stage + "; only " + (folder / "summary.json").string() +
