@@ -198,7 +198,10 @@ if(GEAROPT_BUILD_TESTS)
   add_executable(gearopt_tests ${GEAROPT_TEST_SOURCES})
   target_link_libraries(gearopt_tests PRIVATE gearopt_core GTest::gtest GTest::gtest_main PkgConfig::TEST_PNG
                         PkgConfig::TEST_EXPAT)
-  target_compile_options(gearopt_tests PRIVATE ${GEAROPT_WARNINGS})
+  # The tests' own code is checks and fixtures, not hot loops (the library they call keeps the build
+  # type's -O3): at -O1 their 80 files compile in 70 % of -O3's time (GCC 12, 6 of them measured:
+  # 57 s -> 41 s), which CI's 45-minute budget needs.
+  target_compile_options(gearopt_tests PRIVATE ${GEAROPT_WARNINGS} $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(gearopt_tests PRIVATE
     GEAROPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GEAROPT_BINARY="$<TARGET_FILE:gearopt>"
@@ -206,11 +209,13 @@ if(GEAROPT_BUILD_TESTS)
     GEAROPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(gearopt_tests gearopt)
   # The explorer's evaluations built natively, for the WebAssembly-against-native tests of the
-  # slice models (tests/python/test_explorer.py).
-  add_executable(gearopt_explorer_native ${PROJECT_SOURCE_DIR}/tests/explorer/evaluate_native.cpp)
-  target_link_libraries(gearopt_explorer_native PRIVATE gearopt_core)
-  target_compile_options(gearopt_explorer_native PRIVATE ${GEAROPT_WARNINGS})
-  add_dependencies(gearopt_tests gearopt_explorer_native)
+  # slice models (tests/python/test_explorer.py): only where the Python tests can run.
+  if(GEAROPT_BUILD_PYTHON)
+    add_executable(gearopt_explorer_native ${PROJECT_SOURCE_DIR}/tests/explorer/evaluate_native.cpp)
+    target_link_libraries(gearopt_explorer_native PRIVATE gearopt_core)
+    target_compile_options(gearopt_explorer_native PRIVATE ${GEAROPT_WARNINGS})
+    add_dependencies(gearopt_tests gearopt_explorer_native)
+  endif()
   include(GoogleTest)
   # Each test writes its XML report (with the figures RecordProperty records) into build/test-xml/,
   # from which scripts/validation-page.py renders docs/validation.md. Each test has 600 s (the

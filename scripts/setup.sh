@@ -19,6 +19,7 @@ if [ "${1:-}" = "--test" ]; then
              nodejs                      # runs em++'s JavaScript tools and the WebAssembly module in tests
              python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
              python3-pytest-timeout      # a hung Python test fails after its limit instead of hanging the run
+             python3-pytest-xdist        # the Python tests on both cores (CI's budget)
              libopenmpi-dev openmpi-bin)  # the test build has MPI; its tests run mpirun -n 2
 fi
 missing=()

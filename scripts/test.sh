@@ -5,8 +5,9 @@
 # tests run `mpirun -n 2`) and the relief explorer's WebAssembly evaluator and page assets in
 # build/explorer/ (scripts/build-explorer.sh: em++, npm ci), then runs
 #   1. the C++ tests through ctest,
-#   2. the Python module's tests (pytest, tests/python/) with Debian's python3, each within its
-#      time limit (pytest-timeout) and the whole run within 20 minutes; among them the explorer's:
+#   2. the Python module's tests (pytest, tests/python/) with Debian's python3, one worker per core
+#      (pytest-xdist), each within its time limit (pytest-timeout) and the whole run within 20
+#      minutes; among them the explorer's:
 #      its WebAssembly evaluator under Node against the native build, and its page in headless
 #      Chromium,
 #   3. the installed package: cmake --install into a temporary prefix, examples/cpp/ built
@@ -38,8 +39,10 @@ rm -rf build/test-xml  # each test writes its report here (CMakeLists.txt, XML_O
 step ctest ctest --test-dir build --output-on-failure -j"$(nproc)"
 # Each Python test has a limit of its own (tests/python/pytest.ini: 300 s, the thread method, which
 # ends a test stuck inside C++ too); the whole step has 20 min, so a lost interrupt fails instead of hanging.
+# One pytest worker per core (pytest-xdist): each test writes only into its own tmp_path, or into
+# a file of results/ no other test writes.
 step pytest timeout --kill-after=30 1200 env PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider \
-  tests/python --junitxml=build/test-xml/pytest.xml
+  -n "$(nproc)" tests/python --junitxml=build/test-xml/pytest.xml
 step package bash scripts/test-package.sh
 step python-example env PYTHONPATH="$PWD/build/python" MPLBACKEND=Agg "$python" examples/python/harris_and_sweep.py
 validation=0 start=$SECONDS
