@@ -29,9 +29,13 @@ HelicalFace buildHelicalFace(const GearSystem& system, int slices) {
   const NormalSectionCompliance normal = normalSectionCompliance(system, face.helix, face.sliceModel.faceWidth);
   std::map<const MeshTables*, std::shared_ptr<const MeshTables>> normalTables;
   std::vector<std::shared_ptr<const MeshTables>> tables;
+  // With the normal section's compliance the load check is made on the mapped tables (below), not
+  // on the transverse ones as built.
+  GearSystem built = face.sliceModel;
+  if (normal.active) built.allowImplausible = true;
   for (const FaceSlice& slice : face.layout) {
     face.rollOffset.push_back(slice.stagger / rb1);
-    std::shared_ptr<const MeshTables> t = cache.tables(face.sliceModel, face.rollOffset.back());
+    std::shared_ptr<const MeshTables> t = cache.tables(built, face.rollOffset.back());
     if (normal.active) {
       std::shared_ptr<const MeshTables>& mapped = normalTables[t.get()];
       if (!mapped) {
@@ -42,6 +46,11 @@ HelicalFace buildHelicalFace(const GearSystem& system, int slices) {
       t = mapped;
     }
     tables.push_back(std::move(t));
+  }
+  // The pitch-point deflection does not depend on the slice's stagger (a position on the line of
+  // action, not a table sample): one slice's check at its share of the torque is every slice's.
+  if (normal.active && !system.allowImplausible) {
+    checkLoadPlausible(*tables.front(), face.sliceModel.torque, "operating.torque");
   }
   face.mesh = buildSlicedMesh(std::move(tables), rb1);
   const MeshGeometry& g = face.mesh.slices.front()->geometry;
@@ -80,36 +89,11 @@ NormalSectionTooth flankSamples(const MeshTables& t, int i, double scale) {
   return out;
 }
 
-struct FlankValue {
-  double structural, a, b;
-};
-
-// The samples at the roll of `n`'s flank at height `height` over its reference circle: linear
-// between the samples, the end sample beyond them.
-FlankValue flankValueAtHeight(const NormalSectionTooth& n, double height) {
-  const double r = n.referenceRadius + height;
-  const double roll = std::sqrt(std::max(r * r / (n.baseRadius * n.baseRadius) - 1.0, 0.0));
-  const std::vector<double>& x = n.roll;
-  std::size_t hi = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), roll) - x.begin());
-  std::size_t lo = 0;
-  double f = 0.0;
-  if (hi == x.size()) {
-    lo = hi = x.size() - 1;
-  } else if (hi > 0) {
-    lo = hi - 1;
-    f = (roll - x[lo]) / (x[hi] - x[lo]);
-  }
-  auto at = [lo, hi, f](const std::vector<double>& y) { return y[lo] + f * (y[hi] - y[lo]); };
-  return {at(n.structural), at(n.weberA), at(n.weberB)};
-}
-
-double heightOverReference(const ToothGeometry& tooth, double roll) {
-  return tooth.baseRadius * std::sqrt(1.0 + roll * roll) - 0.5 * tooth.teeth * tooth.module;
-}
-
 GearSystem sampledSection(const GearSystem& section, double width) {
   GearSystem v = sliceSystem(section, width);
   v.face = FaceSpec{};
+  // The load check is the slices' own, on their mapped tables (buildHelicalFace).
+  v.allowImplausible = true;
   v.meshPositions = kNormalSectionPositions;
   return v;
 }
@@ -131,11 +115,13 @@ NormalSectionCompliance normalSectionCompliance(const GearSystem& system, const 
     // The tip ratios: the transverse flank's last sample is its tip (on the line of action).
     const NormalSectionTooth flank = flankSamples(transverse, i, 1.0);
     const ToothGeometry& tooth = i == 0 ? transverse.geometry.pinion : transverse.geometry.gear;
-    const FlankValue tip = flankValueAtHeight(n.tooth[i], heightOverReference(tooth, flank.roll.back()));
+    const FlankCompliance::Value tip = n.tooth[i].atHeight(heightOverReference(tooth, flank.roll.back()));
     n.tooth[i].tipStructural = tip.structural / flank.structural.back();
     n.tooth[i].tipWeberA = tip.a / flank.weberA.back();
     n.tooth[i].tipWeberB = tip.b / flank.weberB.back();
   }
+  n.flanks = std::make_shared<const std::array<FlankCompliance, 2>>(
+      std::array<FlankCompliance, 2>{n.tooth[0], n.tooth[1]});
   return n;
 }
 
@@ -161,7 +147,7 @@ void applyNormalSectionCompliance(const NormalSectionCompliance& n, MeshTables& 
       // The virtual flank at the same height over the reference circle (heights are equal in the
       // normal and transverse sections).
       const double height = heightOverReference(*teeth[i], i == 0 ? t.pinionRoll[idx] : t.gearRoll[idx]);
-      const FlankValue x = flankValueAtHeight(v, height);
+      const FlankCompliance::Value x = v.atHeight(height);
       if (zone == PairZone::Theoretical) {
         structural = x.structural;
         w.a = x.a;
@@ -170,12 +156,13 @@ void applyNormalSectionCompliance(const NormalSectionCompliance& n, MeshTables& 
       }
       // The mate's tip corner against this flank, off the line of action: its own value times the
       // normal over the transverse flank's at that height.
-      const FlankValue own = flankValueAtHeight(transverse[i], height);
+      const FlankCompliance::Value own = transverse[i].atHeight(height);
       structural *= x.structural / own.structural;
       w.a *= x.a / own.a;
       w.b *= x.b / own.b;
     }
   }
+  t.flankCompliance = n.flanks;
   packMeshTables(t);
 }
 

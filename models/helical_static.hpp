@@ -15,6 +15,7 @@
 // evaluation is the slice core's solve, about N spur evaluations.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -41,12 +42,9 @@ int faceSliceCount(const GearSystem& system);
 // action is k_n' b_j cos β_b: per tooth, the virtual tooth's compliance of width b_j (structural
 // and Weber's a, b, all linear in 1/b_j at the same line load) over cos β_b. For β = 0 the normal
 // section is the transverse one and nothing is changed.
-struct NormalSectionTooth {
-  double referenceRadius = 0.0;  // of the virtual gear, m
-  double baseRadius = 0.0;       // of the virtual gear, m
-  // Samples over the virtual flank, roll increasing: structural compliance and Weber's a, b,
-  // already over cos β_b (m/N).
-  std::vector<double> roll, structural, weberA, weberB;
+// The samples over the virtual flank (FlankCompliance: the virtual gear's reference and base radii,
+// roll increasing, structural compliance and Weber's a, b), already over cos β_b (m/N).
+struct NormalSectionTooth : FlankCompliance {
   // A contact at this tooth's tip corner (contact extension: the corner against the mate's flank
   // off the line of action) is loaded off its own flank normal; it keeps the transverse table's
   // value scaled by the normal section's over the transverse section's at the tip, each of
@@ -57,6 +55,8 @@ struct NormalSectionCompliance {
   bool active = false;  // false for β = 0: the transverse tables are kept as built
   double baseHelixAngle = 0.0;
   NormalSectionTooth tooth[2];  // pinion, gear
+  // The two flanks' samples as every mapped slice table holds them (MeshTables::flankCompliance).
+  std::shared_ptr<const std::array<FlankCompliance, 2>> flanks;
 };
 
 // Samples the virtual spur pair of `system` (normalSection, `helix` its helical geometry) at the
@@ -68,7 +68,9 @@ NormalSectionCompliance normalSectionCompliance(const GearSystem& system, const 
 // Replaces every pair's tooth compliance in `tables` (a slice of the face: faceSliceSystem) by the
 // normal section's at the same height on each flank (linear between the samples, the end sample
 // beyond them); an extension contact's by its own value times the normal over the transverse
-// section's (at its height on its own flank, at the tip on its corner); repacks the tables.
+// section's (at its height on its own flank, at the tip on its corner); sets the tables'
+// flankCompliance (so their tooth deflections, toothDeflectionAtRoll and what uses it, are the
+// normal section's too); repacks the tables.
 void applyNormalSectionCompliance(const NormalSectionCompliance& n, MeshTables& tables);
 
 // What does not change between evaluations: the slices' layout and tables.

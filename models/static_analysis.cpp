@@ -315,14 +315,22 @@ MeshTables buildMeshTables(const GearSystem& sys, const MeshGeometry& g, double 
 
 void packMeshTables(MeshTables& t) { t.plan = buildContactPlan({&t}, {PlanSlice{}}); }
 
-void checkLoadPlausible(const MeshTables& t, double torque, const std::string& key) {
+double pitchPointRoll(const MeshGeometry& g, int gearIndex) {
+  const double sPitch = g.pinion.baseRadius * std::tan(g.operatingPressureAngle);
+  return gearIndex == 0 ? g.pinionRoll(sPitch) : g.gearRoll(sPitch);
+}
+
+PitchPointDeflection pitchPointDeflection(const MeshTables& t, double torque) {
   const MeshGeometry& g = t.geometry;
   const double W = torque / g.pinion.baseRadius;
+  return {toothDeflectionAtRoll(t, 0, pitchPointRoll(g, 0), W), toothDeflectionAtRoll(t, 1, pitchPointRoll(g, 1), W)};
+}
+
+void checkLoadPlausible(const MeshTables& t, double torque, const std::string& key) {
+  const MeshGeometry& g = t.geometry;
   // The pitch point: where both teeth are loaded in the middle of their active profiles.
-  const double pitchRoll = std::tan(g.operatingPressureAngle);
-  const double pinion = toothDeflectionAtRoll(t, 0, pitchRoll, W);
-  const double gear = toothDeflectionAtRoll(t, 1, g.gearRoll(pitchRoll * g.pinion.baseRadius), W);
-  const double deflection = std::max(pinion, gear);
+  const PitchPointDeflection d = pitchPointDeflection(t, torque);
+  const double deflection = std::max(d.pinion, d.gear);
   const double limit = 0.1 * g.pinion.module;
   if (!(deflection > limit)) return;
   // Deflection grows about linearly with the load (the Weber term only logarithmically).
@@ -347,6 +355,14 @@ double toothDeflectionAt(const MeshTables& t, int gearIndex, double s, double lo
   const ToothLoad l = gearIndex == 0
                           ? loadInToothFrame(c.point, -1.0 * c.force, toothFrameAngle(g.pinion, frame.pinionStart(s)))
                           : loadInToothFrame(c.point - frame.o2, c.force, toothFrameAngle(g.gear, frame.gearStart(s)));
+  if (t.flankCompliance) {
+    // The tables' own compliance at the contact's height on this flank (applyNormalSectionCompliance
+    // maps every theoretical contact the same way).
+    const double roll = gearIndex == 0 ? c.pinionRoll : c.gearRoll;
+    const FlankCompliance::Value v =
+        (*t.flankCompliance)[static_cast<std::size_t>(gearIndex)].atHeight(heightOverReference(tooth, roll));
+    return load * (v.structural + WeberTerm{v.a, v.b}.at(load));
+  }
   const double modulus = gearIndex == 0 ? t.modulusPinion : t.modulusGear;
   const WeberTerm w =
       weberTerm(tooth.youngsModulus, tooth.poisson, l.x / std::cos(l.beta), relativeRadius, g.faceWidth, t.combinedModulus);
@@ -357,6 +373,27 @@ double lineOfActionAt(const MeshGeometry& g, int gearIndex, double roll) {
   return gearIndex == 0 ? roll * g.pinion.baseRadius : g.lineOfActionLength - roll * g.gear.baseRadius;
 }
 }  // namespace
+
+FlankCompliance::Value FlankCompliance::atHeight(double height) const {
+  const double r = referenceRadius + height;
+  const double at = std::sqrt(std::max(r * r / (baseRadius * baseRadius) - 1.0, 0.0));
+  const std::vector<double>& x = roll;
+  std::size_t hi = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  std::size_t lo = 0;
+  double f = 0.0;
+  if (hi == x.size()) {
+    lo = hi = x.size() - 1;
+  } else if (hi > 0) {
+    lo = hi - 1;
+    f = (at - x[lo]) / (x[hi] - x[lo]);
+  }
+  auto value = [lo, hi, f](const std::vector<double>& y) { return y[lo] + f * (y[hi] - y[lo]); };
+  return {value(structural), value(weberA), value(weberB)};
+}
+
+double heightOverReference(const ToothGeometry& tooth, double roll) {
+  return tooth.baseRadius * std::sqrt(1.0 + roll * roll) - 0.5 * tooth.teeth * tooth.module;
+}
 
 double toothDeflectionAtRoll(const MeshTables& t, int gearIndex, double roll, double load) {
   return toothDeflectionAt(t, gearIndex, lineOfActionAt(t.geometry, gearIndex, roll), load);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,24 @@ enum class PairZone : unsigned char {
   Theoretical,  // on the line of action between s_A and s_E
   Recess,       // after the end of contact: the pinion's tip corner on the gear flank
 };
+
+// One tooth's compliance sampled over its flank, for tables whose compliance is not the one their
+// own geometry gives: a helical slice's is its normal section's (models/helical_static.hpp
+// applyNormalSectionCompliance). Structural compliance and Weber's a, b (m/N) at increasing roll
+// angles of the sampled gear, whose reference and base radii place a height on its flank.
+struct FlankCompliance {
+  double referenceRadius = 0.0;  // m
+  double baseRadius = 0.0;       // m
+  std::vector<double> roll, structural, weberA, weberB;
+  struct Value {
+    double structural = 0.0, a = 0.0, b = 0.0;
+  };
+  // At `height` (m) over the reference circle: linear between the samples, the end sample beyond them.
+  Value atHeight(double height) const;
+};
+
+// The height over its reference circle (m) of the point at roll angle `roll` (rad) on `tooth`'s flank.
+double heightOverReference(const ToothGeometry& tooth, double roll);
 
 // Everything about the mesh that does not depend on the modification or the torque: computed once
 // per study and reused by every evaluation. Per-pair arrays are flattened [pair * positions + k],
@@ -51,6 +70,12 @@ struct MeshTables {
   // Pinion roll added to every position's reference roll (rad, in [0, one base pitch)): a slice
   // of a helical face staggered along the line of action (models/slices.hpp). 0 for a spur mesh.
   double rollOffset = 0.0;
+  // Each tooth's flank compliance (pinion, gear) when the compliance arrays above hold it in
+  // place of the geometry's own (a helical slice's, from the normal section); null otherwise. The
+  // tooth deflections below (toothDeflectionAtRoll, pitchPointDeflection, transitionApproach) take
+  // it, so the load check, the conventional relief and the optimiser's default bounds see the
+  // compliance the solve sees.
+  std::shared_ptr<const std::array<FlankCompliance, 2>> flankCompliance;
   // The pairs that can touch, packed for the static solve (models/load_sharing.hpp): derived
   // from the arrays above by buildMeshTables; call packMeshTables after changing them.
   ContactPlan plan;
@@ -68,7 +93,7 @@ void packMeshTables(MeshTables& tables);
 // A torque whose load bends the teeth like rubber points at a unit slip (torque, Young's modulus
 // or face width): throws ModelError naming `key` if one unmodified tooth pair carrying the whole
 // transmitted load of `torque` (N·m) at the pitch point deflects, on either tooth, more than a
-// tenth of the module.
+// tenth of the module (pitchPointDeflection).
 void checkLoadPlausible(const MeshTables& tables, double torque, const std::string& key);
 
 // Resolves the model's modification specs (percent starts, conventional relief, digitised
@@ -91,7 +116,22 @@ std::optional<ReliefSummary> reliefSummary(const ToothGeometry& tooth, const Dev
 // action (structural plus its own Weber term), m. gearIndex 0 = pinion.
 double toothDeflectionAtRoll(const MeshTables& tables, int gearIndex, double roll, double load);
 // The deflection of the tooth pair in contact there: both teeth, structural and Weber, under W.
+// Both take the tables' flankCompliance where they have one (a helical slice: the normal
+// section's, at the contact's height on each flank), else the geometry's own compliance.
 double pairDeflectionAtRoll(const MeshTables& tables, int gearIndex, double roll, double load);
+// Each gear's roll angle (rad) at the operating pitch point, where the pitch circles touch on the
+// line of action. gearIndex 0 = pinion.
+double pitchPointRoll(const MeshGeometry& geometry, int gearIndex);
+// Each tooth's deflection (toothDeflectionAtRoll) at the pitch point when one pair carries the
+// whole transmitted load of `torque` (N·m), W = T/R_b1: the single-pair deflection that
+// checkLoadPlausible holds against the module and the optimiser's default relief bounds scale
+// (optim/relief_problem.hpp singlePairDeflection: their sum). On a helical slice's tables at the
+// slice's share of the torque it is the face's (docs/helical.md, "Deflections of a helical face").
+struct PitchPointDeflection {
+  double pinion = 0.0;  // m
+  double gear = 0.0;    // m
+};
+PitchPointDeflection pitchPointDeflection(const MeshTables& tables, double torque);
 // The approach of the unmodified mesh (no contact extension) at a transition point under W, on
 // the side with fewer pairs in contact: the loaded pairs' deflection just before the next pair
 // touches. Low contact ratio: pairDeflectionAtRoll; high: two pairs share W. Conventional relief

@@ -6,16 +6,9 @@
 
 namespace gearopt::optim {
 
-double pitchPointRoll(const MeshGeometry& g, int gearIndex) {
-  const double sPitch = g.pinion.baseRadius * std::tan(g.operatingPressureAngle);
-  return gearIndex == 0 ? g.pinionRoll(sPitch) : g.gearRoll(sPitch);
-}
-
 double singlePairDeflection(const MeshTables& tables, double torque) {
-  const MeshGeometry& g = tables.geometry;
-  const double load = torque / g.pinion.baseRadius;
-  return toothDeflectionAtRoll(tables, 0, pitchPointRoll(g, 0), load) +
-         toothDeflectionAtRoll(tables, 1, pitchPointRoll(g, 1), load);
+  const PitchPointDeflection d = pitchPointDeflection(tables, torque);
+  return d.pinion + d.gear;
 }
 
 ReliefBounds defaultBounds(const MeshTables& tables, double torque) {

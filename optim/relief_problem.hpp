@@ -58,17 +58,17 @@ struct GearBounds {
 };
 using ReliefBounds = std::array<GearBounds, 2>;  // [0] pinion, [1] gear
 
-// Roll angle of the pitch point on gear `gearIndex`'s own flank (rad). For the pinion it is
-// tan φ′; for the gear ε₂ = (C sin φ′ − R_b1 tan φ′)/R_b2, which is tan φ′ again for a pair on its
-// operating centre distance, computed from the geometry all the same.
-double pitchPointRoll(const MeshGeometry& geometry, int gearIndex);
+// pitchPointRoll (the pitch point's roll angle on each flank) is models/static_analysis.hpp's.
+using gearopt::pitchPointRoll;
 
 // The approach of one unmodified tooth pair carrying the whole transmitted load T/R_b1 at the
 // pitch point (both teeth's structural compliance plus their Weber terms): the static deflection
 // tip relief has to take up where single contact hands over to double contact. Pitch-point
 // loading is the DANST convention for a representative single-pair deflection; at the highest
 // point of single contact the pair is softer by some 10 %, which the factor 3 of the default
-// upper bound more than covers.
+// upper bound more than covers. The sum of pitchPointDeflection's two teeth: on a helical slice's
+// tables (the reference slice at its share of the torque) the deflection of the face with the
+// slices' normal-section compliance (docs/helical.md, "Deflections of a helical face").
 double singlePairDeflection(const MeshTables& tables, double torque);
 
 // Defaults: tip relief starting from the pitch-point roll angle to the tip roll angle of each

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <variant>
 
 #include "models/lead_modification.hpp"
 #include "tests/figures.hpp"
 #include "tests/models/cases.hpp"
+#include "tests/models/helical_cases.hpp"
 #include "tests/models/slice_cases.hpp"
 
 namespace gearopt {
@@ -254,6 +256,156 @@ TEST(HelicalStatic, SliceComplianceIsTheNormalSectionsProjected) {
   EXPECT_GT(checked, 2 * s.meshPositions);
   // Linear between samples 1/256 of a base pitch apart on a smooth compliance: O(h²), ~1e-5.
   EXPECT_LT(worst, 1e-4);
+}
+
+// --- Deflections of a helical face: the slices' own compliance ------------------------------------
+
+// The slice tables of `s` as built, before the normal section's compliance replaced theirs: the
+// transverse section's (what the load check, the conventional relief and the default bounds read
+// before).
+MeshTables transverseSliceTables(const HelicalFace& face) {
+  GearSystem t = face.sliceModel;
+  t.allowImplausible = true;
+  return buildMeshTables(t, buildGeometry(t));
+}
+
+TEST(HelicalStatic, ToothDeflectionsAreTheSlicesOwnCompliance) {
+  const GearSystem s = unmodified(testing::loadCase("HELICAL-1.yaml"));
+  const int N = kDefaultFaceSlices;
+  const HelicalFace face = buildHelicalFace(s, N);
+  const MeshTables& t = *face.mesh.slices[N / 3];
+  ASSERT_TRUE(t.flankCompliance);
+  const double W = s.torque / face.transverse.pinion.baseRadius / N;  // the slice's share
+  // Exact: at every theoretical contact of the slice the tooth deflection is its table's own
+  // compliance (structural + Weber) times the load; the roll → s → roll round trip moves the
+  // interpolation point by ulps.
+  double worst = 0.0;
+  for (std::size_t idx = 0; idx < t.zone.size(); ++idx) {
+    if (t.zone[idx] != PairZone::Theoretical) continue;
+    for (int i = 0; i < 2; ++i) {
+      const double roll = i == 0 ? t.pinionRoll[idx] : t.gearRoll[idx];
+      const double own = W * (i == 0 ? t.pinionCompliance[idx] + t.weber[idx].pinion.at(W)
+                                     : t.gearCompliance[idx] + t.weber[idx].gear.at(W));
+      worst = std::max(worst, relative(toothDeflectionAtRoll(t, i, roll, W), own));
+    }
+  }
+  recordFigure("worst_relative_to_tables", worst);
+  EXPECT_LT(worst, 1e-12);
+  // Physics: the pitch-point deflection (the load check's and the default bounds') is the normal
+  // section's virtual pair at the pitch point's heights, of the slice's width, over cos β_b: the
+  // face of width b carrying W_t uniformly on one contact line per transverse section.
+  const MeshTables vt = testing::normalSectionTables(s, s.faceWidth / N);
+  const double cb = std::cos(face.helix.baseHelixAngle);
+  const double expected = testing::normalSectionPairDeflection(vt, t.geometry, testing::pitchPointS(t.geometry), W, cb);
+  const PitchPointDeflection d = pitchPointDeflection(t, s.torque / N);
+  const PitchPointDeflection transverse = pitchPointDeflection(transverseSliceTables(face), s.torque / N);
+  recordFigure("pitch_deflection_um", (d.pinion + d.gear) * 1e6);
+  recordFigure("pitch_deflection_transverse_section_um", (transverse.pinion + transverse.gear) * 1e6);
+  // Linear between samples 1/256 of a base pitch apart on a smooth compliance: O(h²), ~1e-5.
+  EXPECT_LT(relative(d.pinion + d.gear, expected), 1e-4);
+  // The normal section is the softer (HELICAL-1: mean stiffness 626 against 691 N/µm).
+  EXPECT_GT(d.pinion + d.gear, transverse.pinion + transverse.gear);
+  // Every slice has the same pitch-point deflection (a point of the line of action, not a sample).
+  const PitchPointDeflection other = pitchPointDeflection(*face.mesh.slices.front(), s.torque / N);
+  EXPECT_EQ(other.pinion, d.pinion);
+  EXPECT_EQ(other.gear, d.gear);
+}
+
+TEST(HelicalStatic, DeflectionsTendToTheSpursAsTheHelixVanishes) {
+  GearSystem s = unmodified(testing::loadCase("HELICAL-1.yaml"));
+  const int N = 8;
+  s.face.helix.angle = 0.0;
+  // β = 0: the model unchanged, the slices the spur's of width b/N, no mapping.
+  const HelicalFace spurFace = buildHelicalFace(s, N);
+  const MeshTables& spurSlice = *spurFace.mesh.slices.front();
+  EXPECT_FALSE(spurSlice.flankCompliance);
+  const MeshTables spur = buildMeshTables(s, buildGeometry(s));
+  const PitchPointDeflection whole = pitchPointDeflection(spur, s.torque);
+  const PitchPointDeflection slice = pitchPointDeflection(spurSlice, s.torque / N);
+  // The slice's compliance is b/b_j times the face's at the same line load (structural and
+  // Weber's a, b in 1/b): equal to rounding.
+  EXPECT_LE(relative(slice.pinion, whole.pinion), 1e-12);
+  EXPECT_LE(relative(slice.gear, whole.gear), 1e-12);
+  // β → 0: the normal section's mapping is on (any β ≠ 0), its virtual pair the spur itself
+  // (z_n = z), read by linear interpolation between samples 1/256 of a base pitch apart: the
+  // spur's deflection to that interpolation, O(h²) on a smooth compliance (measured 7e-7).
+  s.face.helix.angle = 1e-6;
+  const HelicalFace nearly = buildHelicalFace(s, N);
+  ASSERT_TRUE(nearly.mesh.slices.front()->flankCompliance);
+  const PitchPointDeflection mapped = pitchPointDeflection(*nearly.mesh.slices.front(), s.torque / N);
+  recordFigure("relative_to_spur_pinion", relative(mapped.pinion, whole.pinion));
+  recordFigure("relative_to_spur_gear", relative(mapped.gear, whole.gear));
+  EXPECT_LE(relative(mapped.pinion, whole.pinion), 1e-5);
+  EXPECT_LE(relative(mapped.gear, whole.gear), 1e-5);
+}
+
+TEST(HelicalStatic, ConventionalReliefIsTheNormalSectionsTransitionDeflection) {
+  // DANST's conventional relief: linear from each gear's first transition point, its amount the
+  // deflection of the loaded teeth there just before the next pair touches (transitionApproach).
+  // On the face: each slice's share T/N on the slice's own compliance, the normal section's.
+  GearSystem s = testing::loadCase("HELICAL-1.yaml");
+  for (auto& m : s.modification) m.type = ModificationType::Conventional;
+  const int N = kDefaultFaceSlices;
+  const HelicalFace face = buildHelicalFace(s, N);
+  const Modification mod = resolveModelProfile(face, s.torque);
+  const MeshGeometry& g = face.transverse;
+  // ε_α < 2: on the side with fewer pairs the transition pair carries the slice's whole share
+  // alone (models/static_analysis.hpp transitionApproach).
+  ASSERT_LT(face.helix.transverseContactRatio, 2.0);
+  const MeshTables vt = testing::normalSectionTables(s, s.faceWidth / N);
+  const double cb = std::cos(face.helix.baseHelixAngle);
+  const double W = s.torque / g.pinion.baseRadius / N;
+  const MeshTables transverse = transverseSliceTables(face);
+  for (int gi = 0; gi < 2; ++gi) {
+    const ToothGeometry& tooth = gi == 0 ? g.pinion : g.gear;
+    const double roll = tooth.firstTransitionRoll;
+    const double st = gi == 0 ? roll * g.pinion.baseRadius : g.lineOfActionLength - roll * g.gear.baseRadius;
+    const double expected = testing::normalSectionPairDeflection(vt, g, st, W, cb);
+    const auto& relief = std::get<TipRelief>(mod.gear[static_cast<std::size_t>(gi)]);
+    const std::string tag = gi == 0 ? "pinion" : "gear";
+    recordFigure(tag + "_amount_um", relief.amount * 1e6);
+    recordFigure(tag + "_amount_transverse_section_um", transitionApproach(transverse, gi, roll, W) * 1e6);
+    // The interpolation of the normal section's samples, ~1e-5 (as above).
+    EXPECT_LT(relative(relief.amount, expected), 1e-4) << tag;
+    EXPECT_GT(relief.amount, transitionApproach(transverse, gi, roll, W)) << tag;  // the softer section
+    EXPECT_EQ(relief.startRoll, roll);
+  }
+}
+
+TEST(HelicalStatic, LoadCheckIsTheSlicesOwnDeflection) {
+  // The torque at which one slice's pair at the pitch point deflects a tenth of the module, on
+  // the slices' tables (the normal section's) and on the transverse section's: between the two a
+  // face is refused, as the slices see it, that the transverse section would have passed.
+  GearSystem s = unmodified(testing::loadCase("HELICAL-1.yaml"));
+  const int N = 8;
+  const HelicalFace face = buildHelicalFace(s, N);
+  const MeshTables& mapped = *face.mesh.slices.front();
+  const MeshTables transverse = transverseSliceTables(face);
+  const double limit = 0.1 * mapped.geometry.pinion.module;
+  auto threshold = [&](const MeshTables& t) {
+    auto worst = [&](double torque) {
+      const PitchPointDeflection d = pitchPointDeflection(t, torque / N);
+      return std::max(d.pinion, d.gear);
+    };
+    double lo = s.torque, hi = s.torque;
+    while (worst(hi) <= limit) hi *= 2.0;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (worst(mid) > limit ? hi : lo) = mid;
+    }
+    return hi;
+  };
+  const double normal = threshold(mapped), plain = threshold(transverse);
+  recordFigure("limit_torque_Nm", normal);
+  recordFigure("limit_torque_transverse_section_Nm", plain);
+  ASSERT_LT(normal, 0.99 * plain);  // the normal section is the softer
+  s.torque = std::sqrt(normal * plain);
+  EXPECT_THROW(buildHelicalFace(s, N), ModelError);
+  s.allowImplausible = true;
+  EXPECT_NO_THROW(buildHelicalFace(s, N));
+  s.allowImplausible = false;
+  s.torque = 0.99 * normal;
+  EXPECT_NO_THROW(buildHelicalFace(s, N));
 }
 
 TEST(HelicalStatic, FaceLoadFactorFollowsTheIsoLinearDistribution) {

@@ -15,6 +15,7 @@
 #include "optim/relief_search.hpp"
 #include "tests/figures.hpp"
 #include "tests/models/cases.hpp"
+#include "tests/models/helical_cases.hpp"
 #include "tests/models/slice_cases.hpp"
 
 namespace gearopt::optim {
@@ -108,6 +109,48 @@ TEST(SlicedObjective, BevelStePtpIsTheBevelSolution) {
   EXPECT_EQ(ptp(tip), r.sliced.stePtp);
   // K_Hβ is a face's; a bevel pair's slices are not one.
   EXPECT_THROW(SlicedObjective(settingsFor(ObjectiveKind::FaceLoadFactor, s.torque), model), std::invalid_argument);
+}
+
+TEST(SlicedObjective, HelicalDefaultBoundsAreThreeTimesTheSlicesPitchDeflection) {
+  // The default tip-relief amount bound is 3 × the single-pair deflection at the pitch point, the
+  // crowning's that plus |f_ma|; on a helical face the reference slice's at its share of the
+  // torque, with the slices' compliance (the normal section's): checked against the virtual spur
+  // pair of the normal section read at the pitch point's heights, over cos β_b.
+  const GearSystem s = helical(15e-6);
+  const auto model = buildSlicedModel(s);
+  const MeshTables& t = model->referenceTables();
+  const double torque = model->referenceTorque(s.torque);
+  ReliefBounds b = defaultBounds(t, torque);
+  defaultLeadBounds(b, t, torque, s.faceWidth, s.face.misalignment);
+  const int N = static_cast<int>(model->mesh().slices.size());
+  const MeshTables vt = gearopt::testing::normalSectionTables(s, s.faceWidth / N);
+  const double cb = std::cos(model->helical->helix.baseHelixAngle);
+  const double single = gearopt::testing::normalSectionPairDeflection(vt, t.geometry, gearopt::testing::pitchPointS(t.geometry),
+                                                                      torque / t.geometry.pinion.baseRadius, cb);
+  gearopt::testing::recordFigure("amount_upper_um", b[0].amount.upper * 1e6);
+  gearopt::testing::recordFigure("crowning_upper_um", b[0].crowning.upper * 1e6);
+  // The normal section's samples read by linear interpolation, 1/256 of a base pitch apart: ~1e-5.
+  for (const GearBounds& g : b) EXPECT_NEAR(g.amount.upper, 3.0 * single, 1e-4 * 3.0 * single);
+  EXPECT_NEAR(b[0].crowning.upper, 3.0 * single + 15e-6, 1e-4 * 3.0 * single);
+  EXPECT_NEAR(b[0].endAmount.upper, 3.0 * single + 15e-6, 1e-4 * 3.0 * single);
+}
+
+TEST(SlicedObjective, BevelDefaultBoundsAreTheHeelSlicesOwn) {
+  // A bevel pair's slices are transverse Tredgold spurs: their tables keep the geometry's own
+  // compliance, and the default bounds are those of the heel slice's spur tables, bit for bit.
+  const GearSystem s = gearopt::testing::loadCase("BEVEL-32-32.yaml");
+  const auto model = buildSlicedModel(s);
+  const MeshTables& t = model->referenceTables();
+  EXPECT_FALSE(t.flankCompliance);
+  const GearSystem& heel = model->bevel->sliceSystems.front();
+  const MeshTables spur = buildMeshTables(heel, buildGeometry(heel));
+  const double torque = model->referenceTorque(s.torque);
+  const ReliefBounds a = defaultBounds(t, torque), b = defaultBounds(spur, torque);
+  for (std::size_t g = 0; g < 2; ++g) {
+    EXPECT_EQ(a[g].amount.upper, b[g].amount.upper);
+    EXPECT_EQ(a[g].startRoll.lower, b[g].startRoll.lower);
+  }
+  EXPECT_EQ(singlePairDeflection(t, torque), singlePairDeflection(spur, torque));
 }
 
 TEST(SlicedObjective, MisalignmentToleranceWorstIsTheModelAtTheSampledMisalignments) {
