@@ -6,6 +6,10 @@
 # tolerances, `gearopt optimise` also runs the nominal (static) search without them and compares
 # the robust optimum, the nominal optimum, the model and the unmodified gears on the same samples.
 # The Pareto front of PTP STE and K_Hβ is configs/studies/HELICAL-1-crowning-pareto.yaml.
+# Both optima put the tied tip relief at its default upper bound (3 × the slices' single-pair
+# deflection at the pitch point, 34.3 µm): K_Hβ alone keeps falling as a deeper relief takes profile
+# contact away and softens the mesh (ISO's K_Hβ − 1 ∝ c_γ), the STE it costs unpriced here
+# (docs/helical.md, "Optimising lead modifications"); bound the amount to trade the two.
 # Values in the model's units (metric: N·m, µm for relief amounts, crowning and tolerances).
 # Run: build/gearopt optimise configs/studies/HELICAL-1-crowning.yaml (timed: scripts/time-crowning-study.sh)
 name: HELICAL-1-crowning

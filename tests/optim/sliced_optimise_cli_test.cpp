@@ -120,7 +120,7 @@ TEST_F(SlicedOptimise, BevelTipAndRootOptimumReproducesInStatic) {
 TEST_F(SlicedOptimise, ParetoFrontShowsTheCrowningTradeOff) {
   // HELICAL-1 at f_ma = 8 µm. With the slices' compliance from the normal section (issue 23) the
   // PTP-optimal design at 15 µm already carries ~7 µm of crowning and that front trades tip relief;
-  // at 8 µm the classic crowning trade-off is the front's (measured: crowning 0 → 3.5 µm).
+  // at 8 µm the classic crowning trade-off is the front's (measured: crowning 0.3 → 3.5 µm).
   std::string model = readFile(casePath("HELICAL-1-misaligned.yaml"));
   const std::size_t at = model.find("misalignment: 15 ");
   ASSERT_NE(at, std::string::npos);
