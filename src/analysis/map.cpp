@@ -11,6 +11,7 @@
 #include "models/static_analysis.hpp"
 #include "optim/sliced_objective.hpp"
 #include "src/analysis/checks.hpp"
+#include "src/analysis/dynamic.hpp"
 #include "src/io/model_loader.hpp"
 #include "src/io/numbers.hpp"
 #include "src/io/overrides.hpp"
@@ -40,9 +41,8 @@ std::string joinedMessages(const InputError& error) {
 
 // The model of a point: the study's model tree with the point's --set values, validated.
 struct PointModel {
-  std::optional<io::ModelTree> tree;
-  GearSystem system;
-  std::string problem;  // non-empty: the model is invalid
+  io::LoadedModel loaded;  // the tree (for messages) and the system
+  std::string problem;     // non-empty: the model is invalid
 };
 
 // yaml-cpp nodes are not safe to read from several threads at once: one clone at a time.
@@ -52,11 +52,11 @@ PointModel buildModel(const io::ModelTree& base, const std::vector<std::string>&
   PointModel m;
   {
     const std::lock_guard<std::mutex> lock(gCloneMutex);
-    m.tree = base.clone();
+    m.loaded.tree = base.clone();
   }
-  io::applyOverrides(*m.tree, sets);
+  io::applyOverrides(m.loaded.tree, sets);
   try {
-    m.system = io::buildGearSystem(*m.tree);
+    m.loaded.system = io::buildGearSystem(m.loaded.tree);
   } catch (const InputError& error) {
     m.problem = joinedMessages(error);
   }
@@ -86,6 +86,7 @@ struct XState {
   std::optional<MeshTables> tables;       // torque axis: shared by its points
   std::shared_ptr<const optim::SlicedModel> sliced;  // a sliced model's slices, for the same
   std::optional<DynamicWorkspace> workspace;  // speed axis
+  std::optional<DynamicSetup> setup;          // speed axis, a sliced model: `gearopt sweep`'s setup
 };
 
 double maxOf(const std::vector<double>& v) {
@@ -190,16 +191,26 @@ class MapRunner {
     } else if (speed_) {
       const std::vector<double> rpms(map_.y.values.begin() + static_cast<std::ptrdiff_t>(y0),
                                      map_.y.values.begin() + static_cast<std::ptrdiff_t>(y1));
-      const DynamicWorkspace& w = *x.workspace;
       std::vector<DynamicResult> results;
       std::string problem;
-      // As `gearopt sweep --no-refine` solves the chunk (one thread: the batch is the parallelism).
-      guardModel(*x.model.tree, problem, [&] { results = sweepDynamic(w.drive, w.mesh, rpms, {}, 1, {}, stop); });
+      // As `gearopt sweep --no-refine` solves the chunk (one thread: the batch is the parallelism);
+      // a sliced model on its setup at the solver's speeds (a bevel pair's virtual pinions'), the
+      // results back in the model's terms (the bevel pinion's speed and torques).
+      if (x.setup) {
+        const DynamicSetup& setup = *x.setup;
+        guardModel(x.model.loaded.tree, problem, [&] {
+          results = sweepDynamic(setup.drive, setup.mesh, solverSpeeds(setup, rpms), {}, 1, {}, stop);
+          for (DynamicResult& r : results) modelTerms(setup, r, rpms);
+        });
+      } else {
+        const DynamicWorkspace& w = *x.workspace;
+        guardModel(x.model.loaded.tree, problem, [&] { results = sweepDynamic(w.drive, w.mesh, rpms, {}, 1, {}, stop); });
+      }
       for (std::size_t k = 0; k < rpms.size(); ++k) {
         if (!problem.empty()) {
           points.push_back(invalid(problem));
         } else if (k < results.size()) {
-          points.push_back(fromDynamic(results[k], nullptr));
+          points.push_back(fromDynamic(results[k]));
         } else {
           points.emplace_back();  // stopped before this speed
         }
@@ -255,7 +266,11 @@ class MapRunner {
     return w.take();
   }
 
-  MapPoint fromDynamic(const DynamicResult& r, const StaticResult* s) const {
+  // The outputs of a dynamic solution; the static ones of a torque or keys axis from the point's
+  // static solution (`s` of a spur model; `f` of a sliced one: its mean_mesh_stiffness and
+  // face_load_factor, while its ste_ptp and max_static_load are the dynamic mesh's, as `gearopt
+  // dynamic` prints them — ste_ptp the same static solution's).
+  MapPoint fromDynamic(const DynamicResult& r, const StaticResult* s = nullptr, const SlicedFigures* f = nullptr) const {
     MapPoint p;
     if (const auto problem = dynamicResultProblem(r)) {
       p.status = PointStatus::Failed;
@@ -266,7 +281,13 @@ class MapRunner {
     p.status = p.settled ? PointStatus::Ok : PointStatus::Unsettled;
     p.response = responseName(r.response, r.orbitPeriods);
     for (const study::OutputSpec* o : outputs_) {
-      p.values.push_back(s && o->need != study::OutputNeed::Dynamic ? staticValue(*o, *s) : dynamicValue(*o, r));
+      if (s && o->need != study::OutputNeed::Dynamic) {
+        p.values.push_back(staticValue(*o, *s));
+      } else if (f && o->need == study::OutputNeed::Static) {
+        p.values.push_back(slicedValue(*o, *f));
+      } else {
+        p.values.push_back(dynamicValue(*o, r));
+      }
     }
     return p;
   }
@@ -283,20 +304,26 @@ class MapRunner {
       x.message = x.model.problem;
       return;
     }
-    const GearSystem& system = x.model.system;
+    const GearSystem& system = x.model.loaded.system;
     std::string problem;
     if (optim::isSliced(system)) {
+      if (speed_) {
+        // The dynamic setup `gearopt sweep` builds for this model at the map's torque.
+        x.valid = guardSetup(x.model.loaded, problem, [&] { x.setup = dynamicSetup(x.model.loaded, torque_); });
+        x.message = problem;
+        return;
+      }
       // Its slices, shared by the x's points (a torque axis); a keys axis builds each point's.
-      const bool shared = !speed_ && map_.y.kind != Kind::Keys;
-      x.valid = !speed_ && (!shared || guardModel(*x.model.tree, problem, [&] { x.sliced = optim::buildSlicedModel(system); }));
-      x.message = speed_ ? slicedDynamicProblem() : problem;
+      const bool shared = map_.y.kind != Kind::Keys && (!dynamic_ || needsStatic());
+      x.valid = !shared || guardModel(x.model.loaded.tree, problem, [&] { x.sliced = optim::buildSlicedModel(system); });
+      x.message = problem;
       return;
     }
     MeshGeometry geometry;
-    bool ok = guardModel(*x.model.tree, problem, [&] { geometry = buildGeometry(system); });
+    bool ok = guardModel(x.model.loaded.tree, problem, [&] { geometry = buildGeometry(system); });
     if (ok && map_.xLabel == "contact_ratio") x.derived = geometry.contactRatio;
     if (ok && speed_) {
-      ok = guardModel(*x.model.tree, problem, [&] { x.workspace = buildDynamicWorkspace(system, torque_); });
+      ok = guardModel(x.model.loaded.tree, problem, [&] { x.workspace = buildDynamicWorkspace(system, torque_); });
       if (ok) {
         for (const StaticResult* s : {&x.workspace->modified, &x.workspace->unmodified}) {
           if (const auto p = staticResultProblem(*s); p && problem.empty()) {
@@ -307,10 +334,10 @@ class MapRunner {
         if (ok && map_.xLabel == "loaded_contact_ratio") x.derived = x.workspace->modified.meanLoadedPairs;
       }
     } else if (ok) {
-      ok = guardModel(*x.model.tree, problem, [&] { x.tables = buildMeshTables(system, geometry); });
+      ok = guardModel(x.model.loaded.tree, problem, [&] { x.tables = buildMeshTables(system, geometry); });
       if (ok && map_.xLabel == "loaded_contact_ratio") {
         StaticResult s;
-        ok = guardModel(*x.model.tree, problem, [&] {
+        ok = guardModel(x.model.loaded.tree, problem, [&] {
           s = solveStatic(*x.tables, resolveModification(system, *x.tables, torque_), torque_);
         });
         if (ok) {
@@ -341,16 +368,16 @@ class MapRunner {
       own = buildModel(base_, study::pointOverrides(map_, ix, iy));
       if (!own.problem.empty()) return invalid(own.problem);
       model = &own;
-      if (optim::isSliced(own.system)) return slicedPoint(own, nullptr, torque);
-      if (!guardModel(*own.tree, problem, [&] { ownTables = buildMeshTables(own.system, buildGeometry(own.system)); })) {
+      if (optim::isSliced(own.loaded.system)) return slicedPoint(own, nullptr, torque);
+      if (!guardModel(own.loaded.tree, problem, [&] { ownTables = buildMeshTables(own.loaded.system, buildGeometry(own.loaded.system)); })) {
         return invalid(problem);
       }
       tables = &*ownTables;
     }
-    const GearSystem& system = model->system;
+    const GearSystem& system = model->loaded.system;
     if (optim::isSliced(system)) return slicedPoint(*model, x.sliced.get(), torque);
     StaticResult modified;
-    if (!guardModel(*model->tree, problem,
+    if (!guardModel(model->loaded.tree, problem,
                     [&] { modified = solveStatic(*tables, resolveModification(system, *tables, torque), torque); })) {
       return invalid(problem);
     }
@@ -368,7 +395,7 @@ class MapRunner {
       return p;
     }
     DynamicResult r;
-    if (!guardModel(*model->tree, problem, [&] {
+    if (!guardModel(model->loaded.tree, problem, [&] {
           const StaticResult unmodified = solveStatic(*tables, Modification{}, torque);
           const DynamicMesh mesh = buildDynamicMesh(*tables, modified, unmodified);
           const DriveTrain drive = buildDriveTrain(system, tables->geometry, modified.meanMeshStiffness, torque);
@@ -379,33 +406,67 @@ class MapRunner {
     return fromDynamic(r, &modified);
   }
 
-  static std::string slicedDynamicProblem() {
-    return "a sliced model (helical, lead-modified, misaligned or bevel): its dynamic outputs are not mapped; "
-           "static outputs only (ste_ptp, mean_mesh_stiffness, face_load_factor)";
+  // Runs the dynamic setup of a point's model (analysis::dynamicSetup); its InputError or ModelError
+  // (e.g. more slices × pairs than the solver tracks) and its NumericalFailure (a static solution
+  // of the slices that failed: `numerical` set) become the point's problem.
+  template <typename F>
+  static bool guardSetup(const io::LoadedModel& model, std::string& problem, F&& compute, bool* numerical = nullptr) {
+    try {
+      return guardModel(model.tree, problem, compute);
+    } catch (const NumericalFailure& failure) {
+      problem = failure.what();
+      if (numerical) *numerical = true;
+    }
+    return false;
   }
 
-  // A point of a sliced model: its static solution (`sliced`, or the point's own slices).
+  // A point of a sliced model: its static solution (`sliced`, or the point's own slices), and when
+  // a dynamic output is asked for, the steady state at map.rpm on the dynamic setup `gearopt
+  // dynamic --torque T --rpm map.rpm` solves for the point's model.
   MapPoint slicedPoint(const PointModel& model, const optim::SlicedModel* sliced, double torque) const {
-    if (dynamic_) return invalid(slicedDynamicProblem());
     std::string problem;
-    std::shared_ptr<const optim::SlicedModel> own;
-    if (!sliced) {
-      if (!guardModel(*model.tree, problem, [&] { own = optim::buildSlicedModel(model.system); })) return invalid(problem);
-      sliced = own.get();
+    std::optional<SlicedFigures> f;
+    if (!dynamic_ || needsStatic()) {
+      std::shared_ptr<const optim::SlicedModel> own;
+      if (!sliced) {
+        if (!guardModel(model.loaded.tree, problem, [&] { own = optim::buildSlicedModel(model.loaded.system); })) {
+          return invalid(problem);
+        }
+        sliced = own.get();
+      }
+      if (!guardModel(model.loaded.tree, problem, [&] { f = slicedFigures(*sliced, torque); })) return invalid(problem);
+      if (!f->converged) {
+        MapPoint failed;
+        failed.status = PointStatus::Failed;
+        failed.message = "the static solution of the slices did not converge";
+        return failed;
+      }
     }
-    SlicedFigures f;
-    if (!guardModel(*model.tree, problem, [&] { f = slicedFigures(*sliced, torque); })) return invalid(problem);
-    if (!f.converged) {
-      MapPoint failed;
-      failed.status = PointStatus::Failed;
-      failed.message = "the static solution of the slices did not converge";
-      return failed;
+    if (!dynamic_) {
+      MapPoint p;
+      p.status = PointStatus::Ok;
+      p.settled = true;
+      for (const study::OutputSpec* o : outputs_) p.values.push_back(slicedValue(*o, *f));
+      return p;
     }
-    MapPoint p;
-    p.status = PointStatus::Ok;
-    p.settled = true;
-    for (const study::OutputSpec* o : outputs_) p.values.push_back(slicedValue(*o, f));
-    return p;
+    std::optional<DynamicSetup> setup;
+    bool numerical = false;
+    if (!guardSetup(model.loaded, problem, [&] { setup = dynamicSetup(model.loaded, torque); }, &numerical)) {
+      MapPoint p = invalid(problem);
+      if (numerical) p.status = PointStatus::Failed;  // as a spur point's failed static solution
+      return p;
+    }
+    DynamicResult r;
+    if (!guardModel(model.loaded.tree, problem, [&] { r = solveSetup(*setup, map_.rpm); })) return invalid(problem);
+    return fromDynamic(r, nullptr, f ? &*f : nullptr);
+  }
+
+  // A static output (mean_mesh_stiffness, face_load_factor) beside the dynamic ones.
+  bool needsStatic() const {
+    for (const study::OutputSpec* o : outputs_) {
+      if (o->need == study::OutputNeed::Static) return true;
+    }
+    return false;
   }
 
   const study::Study& study_;

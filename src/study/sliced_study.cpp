@@ -7,6 +7,7 @@
 #include "src/io/schema.hpp"
 #include "src/io/text.hpp"
 #include "src/io/units.hpp"
+#include "src/study/map_outputs.hpp"
 #include "src/study/study_reader.hpp"
 
 namespace gearopt::study::reading {
@@ -144,19 +145,48 @@ void checkSlicedStudy(Reader& r, const Study& study) {
     }
   }
 
-  // The map: static outputs on slices, no speed axis; K_Hβ where the model has a face.
+  // The map: the sliced static solution's outputs (K_Hβ where the model has a face), and every
+  // output of the dynamic solution (`gearopt dynamic`'s, on the slices) on a speed axis or at
+  // map.rpm. The outputs of one pair's tables (fillet stresses, the loaded contact ratio) are
+  // spur-only.
   if (study.map && sliced) {
     const MapSettings& map = *study.map;
-    if (map.y.kind == MapAxis::Kind::Speed) {
-      r.problem(r.line("map.y.speed"), "map.y.speed", "(map)", "a speed axis needs the dynamic solution, not mapped on " + modelKind,
-                "a torque or keys axis");
-    }
+    bool dynamic = map.y.kind == MapAxis::Kind::Speed;
     for (const std::string& name : map.outputs) {
-      const bool known = name == "ste_ptp" || name == "mean_mesh_stiffness" || (face && name == "face_load_factor");
-      if (!known) {
-        r.problem(r.line("map.outputs"), "map.outputs", name, "not an output of the static solution of " + modelKind,
-                  face ? "ste_ptp, mean_mesh_stiffness or face_load_factor" : "ste_ptp or mean_mesh_stiffness");
+      const OutputSpec* spec = findOutput(name);
+      dynamic = dynamic || (spec && spec->need == OutputNeed::Dynamic);
+    }
+    const std::string staticNames = face ? "ste_ptp, mean_mesh_stiffness, face_load_factor" : "ste_ptp, mean_mesh_stiffness";
+    // Each output where it is written (map.outputs[i] on its line), as the map section names them.
+    const Entry* written = r.find("map.outputs");
+    const YAML::Node list = written && written->node.IsSequence() ? written->node : YAML::Node();
+    for (std::size_t i = 0; i < map.outputs.size(); ++i) {
+      const std::string& name = map.outputs[i];
+      const OutputSpec* spec = findOutput(name);
+      if (!spec) continue;  // refused by the map section
+      const bool ofSlices = name == "ste_ptp" || name == "mean_mesh_stiffness" || (face && name == "face_load_factor");
+      if (spec->need == OutputNeed::Dynamic || ofSlices) continue;
+      if (name == "max_static_load" && dynamic) continue;  // the dynamic mesh's, as `dynamic` prints it
+      std::string field = "map.outputs", why, expected;
+      int line = r.line("map.outputs");
+      for (std::size_t k = 0; list && k < list.size(); ++k) {
+        if (list[k].IsScalar() && list[k].Scalar() == name) {
+          field += "[" + std::to_string(k) + "]";
+          if (!list[k].Mark().is_null()) line = list[k].Mark().line + 1;
+        }
       }
+      if (name == "max_static_load") {
+        why = "the largest static load on one slice's tooth pair is given by the dynamic solution of " + modelKind +
+              ", not by its static map";
+        expected = staticNames + ", or a dynamic output beside it (dynamic_factor, dte_rms, …)";
+      } else if (name == "face_load_factor") {
+        why = "K_Hβ is the load distribution over a face of slices, not of " + modelKind;
+        expected = staticNames + " or an output of the dynamic solution (dynamic_factor, dte_rms, …)";
+      } else {
+        why = "defined on one spur pair's tables; " + modelKind + " is solved as slices";
+        expected = staticNames + " or an output of the dynamic solution (dynamic_factor, dte_rms, …)";
+      }
+      r.problem(line, field, name, why, expected);
     }
     if (!map.xLabel.empty()) {
       r.problem(r.line("map.x_label"), "map.x_label", map.xLabel, "not derived for " + modelKind, "no x_label");

@@ -359,9 +359,11 @@ TEST_F(SlicedOptimise, BadSlicedStudyInputIsExitTwoWithFileAndLine) {
   expectRejected("optimise", "study.yaml:3: tolerances.misalignment = 5: a misalignment of a spur pair is not modelled");
   writeStudy("HELICAL-1.yaml", "design:\n  relief: [tip, root, crowning, end]\n");
   expectRejected("optimise", "study.yaml:3: design.relief = [tip, root, crowning, end]: 11 design variables");
+  // A sliced model's map takes a speed axis and dynamic outputs (tests/src/map_sliced_test.cpp),
+  // not the outputs of one spur pair's tables.
   writeStudy("HELICAL-1.yaml", "map:\n  x: {keys: [mesh.misalignment], values: [0, 10]}\n"
-                               "  y: {speed: {from: 1000, to: 2000, step: 500}}\n  outputs: [dte_rms]\n");
-  expectRejected("map", "study.yaml:4: map.y.speed = (map): a speed axis needs the dynamic solution");
+                               "  y: {torque: {values: [200]}}\n  outputs: [dte_rms, loaded_contact_ratio]\n");
+  expectRejected("map", "study.yaml:5: map.outputs[1] = loaded_contact_ratio: defined on one spur pair's tables");
 }
 
 }  // namespace
