@@ -6,6 +6,9 @@
 // predecessor's orbit), so a map row equals that sweep with the x's --set values, whatever the
 // thread or rank count. With a torque or keys axis, one point: the static solution at the
 // point's model and torque, and the steady state at map.rpm when a dynamic output is asked for.
+// A sliced model (helical, lead-modified, misaligned, bevel) is solved dynamically on the setup
+// `dynamic` and `sweep` build (analysis::dynamicSetup: a bevel pair at the virtual pinions' speed,
+// its speeds and torques the bevel pinion's), statically on its slices (docs/map.md "Sliced models").
 #pragma once
 
 #include <string>

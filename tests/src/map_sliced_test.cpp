@@ -75,6 +75,18 @@ void expectPoint(const json& map, std::size_t ix, std::size_t iy, const json& dy
   }
 }
 
+// Row ix of a speed map against `sweep --no-refine` of that x: every column bit for bit.
+void expectRowIsTheSweep(const json& map, std::size_t ix, const json& sweep) {
+  ASSERT_EQ(sweep["rpm"].size(), map["y"].size());
+  for (std::size_t iy = 0; iy < map["y"].size(); ++iy) {
+    EXPECT_EQ(sweep["rpm"][iy].get<double>(), map["y"][iy].get<double>());  // a bevel pair's: the pinion's
+    for (const auto& key : kKeys) {
+      if (key == "ste_ptp_m") continue;  // not a sweep column; checked against dynamic
+      EXPECT_EQ(number(map["outputs"][key][ix][iy]), number(sweep[key][iy])) << ix << " " << iy << " " << key;
+    }
+  }
+}
+
 // A bevel map of a tip relief amount × speed: each row is `gearopt sweep --no-refine` of that
 // relief (the same chunk of warm-started speeds at the virtual pinions' speed), bit for bit; its
 // first speed is `gearopt dynamic` at that speed, bit for bit, and the warm-started ones equal
@@ -96,14 +108,9 @@ TEST(MapSliced, BevelReliefBySpeedRowsAreSweepsAndPointsAreDynamicSolutions) {
   for (std::size_t ix = 0; ix < 2; ++ix) {
     std::vector<std::string> sets = kRelief;
     sets.insert(sets.end(), {"modification.pinion.amount=" + amounts[ix], "modification.gear.amount=" + amounts[ix]});
-    const json sweep = runJson(dir, {"sweep", model, "--from", "1000", "--to", "3000", "--step", "1000", "--no-refine"}, sets);
-    ASSERT_EQ(sweep["rpm"].size(), 3u);
+    expectRowIsTheSweep(
+        m, ix, runJson(dir, {"sweep", model, "--from", "1000", "--to", "3000", "--step", "1000", "--no-refine"}, sets));
     for (std::size_t iy = 0; iy < 3; ++iy) {
-      EXPECT_EQ(sweep["rpm"][iy].get<double>(), m["y"][iy].get<double>());  // the bevel pinion's speeds
-      for (const auto& key : kKeys) {
-        if (key == "ste_ptp_m") continue;  // not a sweep column; checked against dynamic below
-        EXPECT_EQ(number(m["outputs"][key][ix][iy]), number(sweep[key][iy])) << ix << " " << iy << " " << key;
-      }
       const json d = runJson(dir, {"dynamic", model, "--rpm", speeds[iy]}, sets);
       // The first speed of a chunk starts from the static state as `dynamic` does: bit for bit.
       // The others start from their predecessor's orbit: the same periodic orbit, converged to
@@ -197,13 +204,9 @@ TEST(MapSliced, HelicalCrowningBySpeedAndByMisalignmentAreTheModelsSolutions) {
   const std::vector<std::string> crownings = {"0", "10"}, speeds = {"3000", "6300"};
   for (std::size_t ix = 0; ix < 2; ++ix) {
     const std::vector<std::string> sets = {"mesh.slices=8", "lead_modification.pinion.crowning=" + crownings[ix]};
-    const json sweep = runJson(dir, {"sweep", model, "--from", "3000", "--to", "6300", "--step", "3300", "--no-refine"}, sets);
-    ASSERT_EQ(sweep["rpm"].size(), 2u);
+    expectRowIsTheSweep(
+        m, ix, runJson(dir, {"sweep", model, "--from", "3000", "--to", "6300", "--step", "3300", "--no-refine"}, sets));
     for (std::size_t iy = 0; iy < 2; ++iy) {
-      for (const auto& key : kKeys) {
-        if (key == "ste_ptp_m") continue;
-        EXPECT_EQ(number(m["outputs"][key][ix][iy]), number(sweep[key][iy])) << ix << " " << iy << " " << key;
-      }
       const json d = runJson(dir, {"dynamic", model, "--rpm", speeds[iy]}, sets);
       // As for the bevel pair: the first speed bit for bit, the warm-started one to 1e-6.
       expectPoint(m, ix, iy, d, iy == 0 ? 0.0 : 1e-6, "crowning " + crownings[ix] + " at " + speeds[iy] + " rpm");
