@@ -12,6 +12,12 @@ GearSystem bevelSliceSystem(const GearSystem& system, const BevelGeometry& g, co
   return sliceSystem(whole, slice.faceWidth);
 }
 
+std::vector<double> bevelTorqueShares(const BevelMesh& mesh, double torque) {
+  std::vector<double> shares;
+  for (const GearSystem& slice : mesh.sliceSystems) shares.push_back(slice.torque / torque);
+  return shares;
+}
+
 BevelMesh buildBevelMesh(const GearSystem& system, SliceTableCache& cache) {
   BevelMesh m;
   m.geometry = tredgoldSlices(system.bevel);
@@ -19,7 +25,15 @@ BevelMesh buildBevelMesh(const GearSystem& system, SliceTableCache& cache) {
   std::vector<std::shared_ptr<const MeshTables>> tables;
   for (const TredgoldSlice& slice : m.geometry.slices) {
     m.sliceSystems.push_back(bevelSliceSystem(system, m.geometry, slice));
-    tables.push_back(cache.tables(m.sliceSystems.back()));
+    // Checked below at the bevel's torque, not by each slice at its own.
+    GearSystem built = m.sliceSystems.back();
+    built.allowImplausible = true;
+    tables.push_back(cache.tables(built));
+  }
+  if (!system.allowImplausible) {
+    const std::vector<double> shares = bevelTorqueShares(m, system.torque);
+    const std::size_t j = tightestSlice(tables, shares, system.torque);
+    checkLoadPlausible(*tables[j], system.torque, "operating.torque", shares[j]);
   }
   m.mesh = buildSlicedMesh(std::move(tables));
   return m;

@@ -38,6 +38,10 @@ struct BevelMesh {
   double torqueFactor = 1.0;              // virtual pinion torque per bevel pinion torque, 1/cos δ₁
 };
 
+// Each slice's torque (its system's: a share of T/cos δ₁) over the bevel's `torque`, the one the
+// slices were built at.
+std::vector<double> bevelTorqueShares(const BevelMesh& mesh, double torque);
+
 // The slices of `system` (bevel active), their tables from `cache` (equal slices built once).
 // Throws ModelError for a pair or a slice that cannot be built.
 BevelMesh buildBevelMesh(const GearSystem& system, SliceTableCache& cache);

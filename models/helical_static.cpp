@@ -29,10 +29,10 @@ HelicalFace buildHelicalFace(const GearSystem& system, int slices) {
   const NormalSectionCompliance normal = normalSectionCompliance(system, face.helix, face.sliceModel.faceWidth);
   std::map<const MeshTables*, std::shared_ptr<const MeshTables>> normalTables;
   std::vector<std::shared_ptr<const MeshTables>> tables;
-  // With the normal section's compliance the load check is made on the mapped tables (below), not
-  // on the transverse ones as built.
+  // The load check is made once, on the tables the slices use (with the normal section's
+  // compliance, the mapped ones), at the face's torque (below), not by each slice as built.
   GearSystem built = face.sliceModel;
-  if (normal.active) built.allowImplausible = true;
+  built.allowImplausible = true;
   for (const FaceSlice& slice : face.layout) {
     face.rollOffset.push_back(slice.stagger / rb1);
     std::shared_ptr<const MeshTables> t = cache.tables(built, face.rollOffset.back());
@@ -49,8 +49,8 @@ HelicalFace buildHelicalFace(const GearSystem& system, int slices) {
   }
   // The pitch-point deflection does not depend on the slice's stagger (a position on the line of
   // action, not a table sample): one slice's check at its share of the torque is every slice's.
-  if (normal.active && !system.allowImplausible) {
-    checkLoadPlausible(*tables.front(), face.sliceModel.torque, "operating.torque");
+  if (!system.allowImplausible) {
+    checkLoadPlausible(*tables.front(), system.torque, "operating.torque", face.sliceModel.torque / system.torque);
   }
   face.mesh = buildSlicedMesh(std::move(tables), rb1);
   const MeshGeometry& g = face.mesh.slices.front()->geometry;

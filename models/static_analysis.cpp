@@ -326,21 +326,37 @@ PitchPointDeflection pitchPointDeflection(const MeshTables& t, double torque) {
   return {toothDeflectionAtRoll(t, 0, pitchPointRoll(g, 0), W), toothDeflectionAtRoll(t, 1, pitchPointRoll(g, 1), W)};
 }
 
-void checkLoadPlausible(const MeshTables& t, double torque, const std::string& key) {
+void checkLoadPlausible(const MeshTables& t, double torque, const std::string& key, double share) {
   const MeshGeometry& g = t.geometry;
   // The pitch point: where both teeth are loaded in the middle of their active profiles.
-  const PitchPointDeflection d = pitchPointDeflection(t, torque);
+  const PitchPointDeflection d = pitchPointDeflection(t, torque * share);
   const double deflection = std::max(d.pinion, d.gear);
   const double limit = 0.1 * g.pinion.module;
   if (!(deflection > limit)) return;
   // Deflection grows about linearly with the load (the Weber term only logarithmically).
   throw ModelError(key,
-                   "implausible for gears of this module: one tooth pair carrying the torque {0} at the pitch point "
-                   "deflects {1}, more than a tenth of the module ({2}); is the torque, Young's modulus or face width "
-                   "in the wrong unit?",
+                   share == 1.0 ? "implausible for gears of this module: one tooth pair carrying the torque {0} at the "
+                                  "pitch point deflects {1}, more than a tenth of the module ({2}); is the torque, "
+                                  "Young's modulus or face width in the wrong unit?"
+                                : "implausible for gears of this module: under the torque {0} one tooth pair of a "
+                                  "slice, carrying the slice's share at the pitch point, deflects {1}, more than a "
+                                  "tenth of the module ({2}); is the torque, Young's modulus or face width in the "
+                                  "wrong unit?",
                    {torqueValue(torque), lengthValue(deflection), lengthValue(limit)},
                    {{{key}, "a torque below about {0}, or solution.allow_implausible: true",
                      {torqueValue(torque * limit / deflection)}}});
+}
+
+std::size_t tightestSlice(const std::vector<std::shared_ptr<const MeshTables>>& slices,
+                          const std::vector<double>& shares, double torque) {
+  std::size_t worst = 0;
+  double most = -1.0;
+  for (std::size_t j = 0; j < slices.size(); ++j) {
+    const PitchPointDeflection d = pitchPointDeflection(*slices[j], torque * shares[j]);
+    const double part = std::max(d.pinion, d.gear) / (0.1 * slices[j]->geometry.pinion.module);
+    if (part > most) most = part, worst = j;
+  }
+  return worst;
 }
 
 namespace {

@@ -94,7 +94,13 @@ void packMeshTables(MeshTables& tables);
 // or face width): throws ModelError naming `key` if one unmodified tooth pair carrying the whole
 // transmitted load of `torque` (N·m) at the pitch point deflects, on either tooth, more than a
 // tenth of the module (pitchPointDeflection).
-void checkLoadPlausible(const MeshTables& tables, double torque, const std::string& key);
+// A slice's tables check their `share` of the whole `torque` (T/N on a face's slices, a bevel
+// slice's share of T/cos δ₁); the message and its remedy name the whole torque.
+void checkLoadPlausible(const MeshTables& tables, double torque, const std::string& key, double share = 1.0);
+// Of slices carrying `shares` of `torque`, the one whose pitch-point deflection is the largest
+// part of its tenth of the module: the one to check, whose limit is the lowest.
+std::size_t tightestSlice(const std::vector<std::shared_ptr<const MeshTables>>& slices,
+                          const std::vector<double>& shares, double torque);
 
 // Resolves the model's modification specs (percent starts, conventional relief, digitised
 // tables) into deviation curves. Conventional relief needs the pair deflection at the first

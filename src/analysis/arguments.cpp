@@ -46,10 +46,10 @@ double torqueArgument(const std::string& name, double value, UnitSystem units) {
 }
 
 void checkTorqueArgument(const std::string& name, double value, double torque, const io::LoadedModel& model,
-                         const MeshTables& tables) {
+                         const MeshTables& tables, double share) {
   if (model.system.allowImplausible) return;
   try {
-    checkLoadPlausible(tables, torque, "operating.torque");
+    checkLoadPlausible(tables, torque, "operating.torque", share);
   } catch (const ModelError& error) {
     const UnitSystem units = model.system.units;
     std::string expected;
@@ -85,15 +85,14 @@ int checkSamples(int samples, const GearSystem& system, const std::string& name)
 
 void checkSliceTorque(const std::string& name, double value, double torque, const io::LoadedModel& model,
                       const BevelMesh& mesh) {
-  for (std::size_t j = 0; j < mesh.sliceSystems.size(); ++j) {
-    checkTorqueArgument(name, value, mesh.sliceSystems[j].torque * (torque / model.system.torque), model,
-                        *mesh.mesh.slices[j]);
-  }
+  const std::vector<double> shares = bevelTorqueShares(mesh, model.system.torque);
+  const std::size_t j = tightestSlice(mesh.mesh.slices, shares, torque);
+  checkTorqueArgument(name, value, torque, model, *mesh.mesh.slices[j], shares[j]);
 }
 
 void checkSliceTorque(const std::string& name, double value, double torque, const io::LoadedModel& model,
                       const HelicalFace& face) {
-  checkTorqueArgument(name, value, torque / static_cast<double>(face.layout.size()), model, *face.mesh.slices.front());
+  checkTorqueArgument(name, value, torque, model, *face.mesh.slices.front(), 1.0 / static_cast<double>(face.layout.size()));
 }
 
 }  // namespace gearopt::analysis

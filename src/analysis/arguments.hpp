@@ -49,7 +49,7 @@ double torqueArgument(const std::string& name, double value, UnitSystem units);
 // module (checkLoadPlausible) is an InputError naming the argument, unless the model allows
 // implausible values.
 void checkTorqueArgument(const std::string& name, double value, double torque, const io::LoadedModel& model,
-                         const MeshTables& tables);
+                         const MeshTables& tables, double share = 1.0);
 // The same check on a sliced model: every slice's tables at its share of `torque` (N·m), as the
 // slices' tables check the model's own torque when they are built (T/N on a face's identical
 // slices; a bevel slice's share of T/cos δ₁).

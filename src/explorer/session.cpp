@@ -197,13 +197,14 @@ void Session::setTorque(double torque) {
   switch (kind_) {
     case MeshKind::Spur: checkLoadPlausible(*tables_, torque, "operating.torque"); break;
     case MeshKind::Face:
-      checkLoadPlausible(*face_->mesh.slices.front(), torque / static_cast<double>(face_->layout.size()),
-                         "operating.torque");
+      checkLoadPlausible(*face_->mesh.slices.front(), torque, "operating.torque",
+                         1.0 / static_cast<double>(face_->layout.size()));
       break;
     case MeshKind::Bevel:
-      for (std::size_t j = 0; j < bevel_->sliceSystems.size(); ++j) {
-        checkLoadPlausible(*bevel_->mesh.slices[j], bevel_->sliceSystems[j].torque * (torque / model_.torque),
-                           "operating.torque");
+      {
+        const std::vector<double> shares = bevelTorqueShares(*bevel_, model_.torque);
+        const std::size_t j = tightestSlice(bevel_->mesh.slices, shares, torque);
+        checkLoadPlausible(*bevel_->mesh.slices[j], torque, "operating.torque", shares[j]);
       }
       break;
   }

@@ -16,6 +16,7 @@
 #include "models/helical_static.hpp"
 #include "src/analysis/static.hpp"
 #include "src/io/model_loader.hpp"
+#include "src/io/numbers.hpp"
 #include "tests/figures.hpp"
 #include "tests/src/child_process.hpp"
 #include "tests/src/test_support.hpp"
@@ -227,6 +228,49 @@ TEST(SlicedStaticCli, BadSlicedInputIsExitTwoWithFileAndLine) {
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("--samples 5: the spread over a fitted covariance is for spur models"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// The load check on a sliced model speaks of the torque the user gave, not of a slice's share
+// (HELICAL-1's 48 slices each carry T/48; a bevel slice its share of T/cos δ₁): the limit the
+// message offers is on the whole torque, so a torque a little under it passes and one a little
+// over it is refused. The message itself is the static check's; --torque and the model's own
+// torque give the same.
+TEST(SlicedStaticCli, ImplausibleTorqueIsNamedAndLimitedOnTheWholeFace) {
+  ScratchDir dir;
+  auto refusal = [&](const std::string& model, const std::vector<std::string>& how) {
+    std::vector<std::string> args = {"static", casePath(model).string()};
+    args.insert(args.end(), how.begin(), how.end());
+    args.insert(args.end(), {"--out", "out", "--quiet"});
+    return runChild(args, dir.path(), limited());
+  };
+  // The limit the message offers, N·m: "a torque below about X N·m".
+  auto offered = [](const std::string& err) {
+    const std::string head = "a torque below about ";
+    const auto at = err.find(head);
+    if (at == std::string::npos) return 0.0;
+    return std::stod(err.substr(at + head.size()));
+  };
+  for (const std::string model : {"HELICAL-1.yaml", "BEVEL-32-32.yaml"}) {
+    SCOPED_TRACE(model);
+    const testing::ChildResult far = refusal(model, {"--torque", "1e6"});
+    ASSERT_EQ(far.exitCode, 2) << far.err;
+    EXPECT_NE(far.err.find("under the torque 1e6 N·m"), std::string::npos) << far.err;
+    // From 1e6 the offered limit is extrapolated linearly (the Weber term grows only
+    // logarithmically); asked again just above it, the offer is the limit to about 1 %.
+    const double first = offered(far.err);
+    ASSERT_GT(first, 0.0) << far.err;
+    const testing::ChildResult near = refusal(model, {"--torque", io::formatNumber(1.2 * first)});
+    const double limit = near.exitCode == 2 ? offered(near.err) : first;
+    ASSERT_GT(limit, 0.0) << near.err;
+    testing::recordFigure(model == "HELICAL-1.yaml" ? "helical_limit_torque_Nm" : "bevel_limit_torque_Nm", limit);
+    // 5 % either side: the offer is linear in the load, the deflection not quite (Weber's log).
+    EXPECT_EQ(refusal(model, {"--torque", io::formatNumber(0.95 * limit)}).exitCode, 0);
+    fs::remove_all(dir / "out");
+    const testing::ChildResult over = refusal(model, {"--set", "operating.torque=" + io::formatNumber(1.05 * limit)});
+    EXPECT_EQ(over.exitCode, 2) << over.err;
+    EXPECT_NE(over.err.find("operating.torque"), std::string::npos) << over.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
 }
 
 }  // namespace
