@@ -446,9 +446,9 @@ Outputs slicedComparisonOutputs(const SlicedComparison& c, const Destination& de
   run["out_dir"] = absolutePath(folder);
   run["report_html"] = absolutePath(folder / "report.html");
   run["report_md"] = absolutePath(folder / "report.md");
+  run["explore_html"] = explorePage ? Json(absolutePath(folder / "explore.html")) : Json(nullptr);
   addJsonPath(run, destination);
   json["run"] = run;
-  json["run"]["explore_html"] = explorePage ? Json(absolutePath(folder / "explore.html")) : Json(nullptr);
   files.push_back({folder / "summary.json", json.dump(2) + "\n"});
   out.document = std::move(json);
   out.files = std::move(files);
